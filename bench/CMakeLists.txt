@@ -1,0 +1,2 @@
+# Google Benchmark programs (Release builds); see bench/README.md.
+find_package(benchmark QUIET)

@@ -1,0 +1,2 @@
+# Conformance suites, one per interface, shipped so that third-party plugin
+# authors run them against their own backends. Added by the suites' authors.

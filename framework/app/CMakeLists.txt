@@ -1,0 +1,1 @@
+# The `narrowgap` command line is added here.

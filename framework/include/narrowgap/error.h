@@ -1,0 +1,40 @@
+// Errors raised at the edges of the framework.
+//
+// InputError is bad input from the user (a study, scene, mesh or manikin file,
+// a --set override, a plugin option): the command line prints what() and exits
+// with status 2 before anything is planned or written. Its message has the
+// form "file:line: key: expected ..., got ..." whenever a file and line exist.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace narrowgap {
+
+class InputError : public std::runtime_error {
+ public:
+  // file may be empty (input from the command line); line is 1-based, 0 if unknown.
+  InputError(std::string file, int line, std::string key, const std::string& message)
+      : std::runtime_error(format(file, line, key, message)),
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+
+  static std::string format(const std::string& file, int line, const std::string& key, const std::string& message) {
+    std::string out;
+    if (!file.empty()) out += file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
+    if (!key.empty()) out += key + ": ";
+    return out + message;
+  }
+
+ private:
+  std::string file_;
+  int line_ = 0;
+  std::string key_;
+};
+
+}  // namespace narrowgap

@@ -1,0 +1,104 @@
+// A gap study as read from its YAML file (../shared/STUDY_FORMAT.md is the
+// public contract). This is the one place the study's keys are turned into
+// typed values; every field carries its default and its unit.
+//
+// Units as in the file: lengths mm, angles degrees, time seconds.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "narrowgap/geometry.h"
+#include "narrowgap/options.h"
+
+namespace narrowgap {
+
+struct ManikinSpec {
+  std::string model = "default";       // "default" or a manikin file (resolved path in model_file)
+  std::filesystem::path model_file;    // empty for the built-in model
+  std::optional<double> stature_mm;    // scales the built-in model; default 1755
+  Eigen::Vector2d position_mm = Eigen::Vector2d::Zero();  // midway between the ankles, on the floor
+  double yaw_deg = 0.0;                // 0 faces +x, left hand side is +y
+  std::string posture = "standing";
+  std::map<std::string, double> joints_deg;  // overrides: joint name -> degrees (mm for root translations)
+  std::string foot_lock = "right";     // right | left | both | none
+};
+
+struct GapRegion {
+  Eigen::Vector3d center_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size_mm = Eigen::Vector3d::Zero();  // full edge lengths of the oriented box
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();
+};
+
+struct TaskSpec {
+  std::string hand = "right";                  // right | left | auto
+  Eigen::Vector3d goal_mm = Eigen::Vector3d::Zero();  // p_G
+  std::optional<Eigen::Vector3d> start_mm;     // p_I; default: fingertip at the initial configuration
+  std::optional<GapRegion> gap;
+};
+
+struct StackEntry {
+  std::string plugin;
+  PluginOptions options;
+  std::string where;  // "file:line" of the entry, for messages
+};
+
+struct StackSpec {
+  StackEntry collision{"fcl", {}, {}};
+  StackEntry ik{"ceres", {}, {}};
+  StackEntry planner{"ompl", {}, {}};
+};
+
+// Names follow the paper (Fig. 4 to 6, Eq. 3).
+struct StudyParameters {
+  double theta_min_deg = -90.0;       // wrist rotation sweep
+  double theta_max_deg = 90.0;
+  double theta_step_deg = 5.0;
+  int n1 = 10;                        // max valid samples of end-effector positions per angle
+  int n2 = 100;                       // max attempts per sample
+  double sigma_mm = 10.0;             // std. dev. of the random shift
+  double sphere_diameter_mm = 10.0;   // sphere S
+  double preferred_clearance_mm = 15.0;
+  double waypoint_spacing_mm = 10.0;
+  int insertion_steps = 20;           // waypoints along p_TS -> p_NS
+  double eta = 1.0;                   // repulsive potential, Eq. 3
+  double d_star_mm = 20.0;
+  std::uint64_t seed = 1;
+  int threads = 0;                    // 0 = all cores
+  int top_n = 3;
+};
+
+struct Study {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;         // the study file as given
+  SceneGeometry scene;                // obstacles placed in the world (workspace filled by the planner)
+  std::filesystem::path scene_file;   // when the scene was included from a file
+  ManikinSpec manikin;
+  TaskSpec task;
+  StackSpec stack;
+  StudyParameters parameters;
+  std::optional<std::filesystem::path> output_dir;
+
+  // "file:line" of a key by its dotted path ("task.goal", "scene.obstacles.2"),
+  // for errors found after parsing (a goal inside an obstacle); the file alone
+  // when the key was not written.
+  std::string where(const std::string& dotted_key) const;
+  std::map<std::string, std::string> locations;  // dotted key -> "file:line"
+};
+
+// Reads, validates and returns a study. `overrides` are "key=value" strings
+// of --set (dotted path, value read as YAML), applied before validation.
+// Every problem throws InputError with file, line, key, expected and got.
+Study loadStudy(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+// The effective study, every default filled in, as YAML text (written next to
+// results as study.effective.yaml).
+std::string effectiveStudyYaml(const Study& study);
+
+}  // namespace narrowgap

@@ -1,0 +1,3 @@
+target_sources(narrowgap_framework PRIVATE
+  model.cpp
+  kinematics.cpp)

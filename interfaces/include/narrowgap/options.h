@@ -1,0 +1,121 @@
+// Options handed to a plugin's factory: the `options:` map of a stack entry in
+// the study file, as scalar strings with typed accessors.
+//
+// A plugin reads every option it knows through get(), then calls
+// rejectUnknown(). Any problem throws OptionsError naming the key, what was
+// expected and what was given; the host adds the study file and line (kept in
+// `where`) and reports it as bad input (exit status 2).
+#pragma once
+
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace narrowgap {
+
+class OptionsError : public std::runtime_error {
+ public:
+  OptionsError(std::string key, std::string where, const std::string& message)
+      : std::runtime_error(message), key_(std::move(key)), where_(std::move(where)) {}
+  const std::string& key() const { return key_; }
+  // "file:line" of the offending key, or empty when the option was not in a file.
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string key_;
+  std::string where_;
+};
+
+class PluginOptions {
+ public:
+  struct Value {
+    std::string text;   // the scalar as written
+    std::string where;  // "file:line", or empty
+  };
+
+  void set(const std::string& key, std::string text, std::string where = {}) {
+    values_[key] = Value{std::move(text), std::move(where)};
+  }
+  bool has(const std::string& key) const { return values_.count(key) != 0; }
+  const std::map<std::string, Value>& values() const { return values_; }
+
+  // Typed read with a default. T is one of double, int, bool, std::string.
+  template <typename T>
+  T get(const std::string& key, const T& fallback) const {
+    const auto it = values_.find(key);
+    used_.insert(key);
+    if (it == values_.end()) return fallback;
+    return parse<T>(key, it->second);
+  }
+
+  // A read whose value must lie in [lo, hi].
+  template <typename T>
+  T getInRange(const std::string& key, const T& fallback, const T& lo, const T& hi) const {
+    const T v = get<T>(key, fallback);
+    if (v < lo || v > hi) {
+      fail(key, "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                    values_.at(key).text);
+    }
+    return v;
+  }
+
+  // A read whose value must be one of `choices`.
+  std::string getChoice(const std::string& key, const std::string& fallback,
+                        const std::vector<std::string>& choices) const {
+    const std::string v = get<std::string>(key, fallback);
+    if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+      std::string list;
+      for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+      fail(key, "expected one of " + list + ", got " + v);
+    }
+    return v;
+  }
+
+  // Throws for the first key that no get() asked for. `known` lists every
+  // option the plugin accepts, for the message.
+  void rejectUnknown(const std::vector<std::string>& known) const {
+    for (const auto& [key, value] : values_) {
+      if (used_.count(key)) continue;
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      fail(key, "unknown option; expected one of: " + (list.empty() ? std::string("(none)") : list));
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    const auto it = values_.find(key);
+    throw OptionsError(key, it == values_.end() ? std::string() : it->second.where, key + ": " + message);
+  }
+
+ private:
+  template <typename T>
+  T parse(const std::string& key, const Value& v) const {
+    if constexpr (std::is_same_v<T, std::string>) {
+      return v.text;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      if (v.text == "true" || v.text == "yes" || v.text == "on") return true;
+      if (v.text == "false" || v.text == "no" || v.text == "off") return false;
+      fail(key, "expected true or false, got " + v.text);
+    } else {
+      T out{};
+      const char* first = v.text.data();
+      const char* last = first + v.text.size();
+      const auto [ptr, ec] = std::from_chars(first, last, out);
+      if (ec != std::errc() || ptr != last) {
+        fail(key, std::string("expected ") + (std::is_integral_v<T> ? "an integer" : "a number") + ", got " +
+                      (v.text.empty() ? "nothing" : v.text));
+      }
+      return out;
+    }
+  }
+
+  std::map<std::string, Value> values_;
+  mutable std::set<std::string> used_;
+};
+
+}  // namespace narrowgap

@@ -1,0 +1,1 @@
+# narrowgap_add_plugin(...) for this backend goes here.

@@ -1,0 +1,4 @@
+# The test tree mirrors the code it tests.
+include(NarrowgapTesting)
+add_subdirectory(framework)
+add_subdirectory(plugins)

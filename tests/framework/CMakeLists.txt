@@ -1,0 +1,5 @@
+add_subdirectory(manikin)
+add_subdirectory(scene)
+add_subdirectory(study)
+add_subdirectory(plugin)
+add_subdirectory(planner)
