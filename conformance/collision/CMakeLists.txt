@@ -1,0 +1,1 @@
+# The collision conformance suite: library narrowgap_conformance_collision (alias narrowgap::conformance_collision).

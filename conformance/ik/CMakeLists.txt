@@ -1,0 +1,1 @@
+# The ik conformance suite: library narrowgap_conformance_ik (alias narrowgap::conformance_ik).
