@@ -1,1 +1,2 @@
-# Sources of this area are added here with target_sources(narrowgap_framework PRIVATE ...).
+target_sources(narrowgap_framework PRIVATE
+  study_runner.cpp)
