@@ -1,1 +1,5 @@
-# Sources of this area are added here with target_sources(narrowgap_framework PRIVATE ...).
+target_sources(narrowgap_framework PRIVATE
+  descriptor_check.cpp
+  nearest_name.cpp
+  registry.cpp
+  search_path.cpp)

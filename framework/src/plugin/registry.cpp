@@ -1,0 +1,194 @@
+#include "narrowgap/plugin/registry.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <charconv>
+#include <exception>
+#include <stdexcept>
+#include <system_error>
+
+#include "descriptor_check.h"
+#include "narrowgap/error.h"
+#include "nearest_name.h"
+
+namespace narrowgap {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using EntryPoint = const PluginDescriptor* (*)();
+
+fs::path normalFile(const fs::path& file) {
+  std::error_code ec;
+  fs::path out = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  return ec ? file : out;
+}
+
+// "file:line" -> (file, line); a `where` without a trailing number is a file.
+std::pair<std::string, int> splitWhere(const std::string& where) {
+  const std::size_t colon = where.rfind(':');
+  if (colon == std::string::npos || colon + 1 == where.size()) return {where, 0};
+  int line = 0;
+  const char* first = where.data() + colon + 1;
+  const char* last = where.data() + where.size();
+  const auto [ptr, ec] = std::from_chars(first, last, line);
+  if (ec != std::errc() || ptr != last) return {where, 0};
+  return {where.substr(0, colon), line};
+}
+
+std::string kindKey(PluginKind kind) { return std::string("stack.") + pluginKindName(kind); }
+
+std::string describe(const LoadedPlugin& p) {
+  return std::string(pluginKindName(p.kind)) + " plugin '" + p.name + "' (" + p.file.string() + ")";
+}
+
+// Runs a factory, turning its exceptions into the host's: bad options become
+// InputError at the option's place in the study, anything else a
+// runtime_error that names the plugin. A null instance is a plugin bug.
+template <typename Instance, typename Call>
+std::unique_ptr<Instance> createGuarded(const LoadedPlugin& plugin, Call&& call) {
+  std::unique_ptr<Instance> instance;
+  try {
+    instance = call();
+  } catch (const OptionsError& e) {
+    const auto [file, line] = splitWhere(e.where());
+    std::string message = e.what();
+    const std::string prefix = e.key() + ": ";
+    if (message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());  // the key goes in the key field
+    throw InputError(file, line, kindKey(plugin.kind) + ".options." + e.key(), message);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(describe(plugin) + " failed to create an instance: " + e.what());
+  } catch (...) {
+    throw std::runtime_error(describe(plugin) + " failed to create an instance: unknown exception");
+  }
+  if (!instance) throw std::runtime_error(describe(plugin) + " returned no instance");
+  return instance;
+}
+
+}  // namespace
+
+void PluginRegistry::discover(const std::vector<fs::path>& folders) {
+  for (const auto& folder : folders) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) continue;
+    std::vector<fs::path> files;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+      const fs::path& file = it->path();
+      if (file.extension() != ".so") continue;
+      std::error_code type_ec;
+      if (!fs::is_regular_file(file, type_ec)) continue;  // follows symbolic links
+      files.push_back(file);
+    }
+    if (ec) {
+      refused_.push_back({folder, "cannot list folder: " + ec.message()});
+      continue;
+    }
+    std::sort(files.begin(), files.end());  // a stable order decides who shadows whom
+    for (const auto& file : files) load(file);
+  }
+}
+
+void PluginRegistry::load(const fs::path& given) {
+  const fs::path file = normalFile(given);
+  // The same file reached twice (two folders, a symbolic link) is one plugin.
+  for (const auto& p : plugins_) {
+    if (p.file == file) return;
+  }
+  for (const auto& r : refused_) {
+    if (r.file == file) return;
+  }
+  const auto refuse = [&](std::string reason) { refused_.push_back({file, std::move(reason)}); };
+
+  // Refused libraries stay loaded too: dlclose would run their destructors and
+  // may leave exit handlers pointing into unmapped code.
+  dlerror();
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* error = dlerror();
+    return refuse(std::string("cannot load: ") + (error != nullptr ? error : "unknown dlopen error"));
+  }
+  dlerror();
+  void* symbol = dlsym(handle, NARROWGAP_PLUGIN_ENTRY_POINT_NAME);
+  if (symbol == nullptr) {
+    return refuse("not a narrowgap plugin: no entry point " NARROWGAP_PLUGIN_ENTRY_POINT_NAME);
+  }
+  const PluginDescriptor* descriptor = nullptr;
+  try {
+    descriptor = reinterpret_cast<EntryPoint>(symbol)();
+  } catch (const std::exception& e) {
+    return refuse(std::string("entry point " NARROWGAP_PLUGIN_ENTRY_POINT_NAME " threw: ") + e.what());
+  } catch (...) {
+    return refuse("entry point " NARROWGAP_PLUGIN_ENTRY_POINT_NAME " threw an unknown exception");
+  }
+  if (descriptor == nullptr) return refuse("entry point " NARROWGAP_PLUGIN_ENTRY_POINT_NAME " returned null");
+  if (auto reason = detail::refusalReason(*descriptor)) return refuse(*reason);
+
+  const std::string name = descriptor->name;
+  if (const LoadedPlugin* first = find(descriptor->kind, name)) {
+    return refuse(std::string(pluginKindName(descriptor->kind)) + " plugin '" + name + "' is shadowed by " +
+                  first->file.string());
+  }
+  plugins_.push_back(LoadedPlugin{descriptor->kind, name, descriptor->version != nullptr ? descriptor->version : "",
+                                  descriptor->summary != nullptr ? descriptor->summary : "", file, descriptor});
+}
+
+const LoadedPlugin* PluginRegistry::find(PluginKind kind, const std::string& name) const {
+  for (const auto& p : plugins_) {
+    if (p.kind == kind && p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> PluginRegistry::names(PluginKind kind) const {
+  std::vector<std::string> out;
+  for (const auto& p : plugins_) {
+    if (p.kind == kind) out.push_back(p.name);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+const LoadedPlugin& PluginRegistry::require(PluginKind kind, const std::string& name, const std::string& where) const {
+  if (const LoadedPlugin* p = find(kind, name)) return *p;
+  const std::string kind_name = pluginKindName(kind);
+  const std::vector<std::string> available = names(kind);
+  std::string message = "unknown " + kind_name + " plugin '" + name + "'; ";
+  if (available.empty()) {
+    message += "no " + kind_name + " plugins were found (see `narrowgap plugins`)";
+  } else {
+    message += "available:";
+    for (std::size_t i = 0; i < available.size(); ++i) message += (i == 0 ? " " : ", ") + available[i];
+    if (auto nearest = detail::nearestName(name, available)) message += "; did you mean " + *nearest + "?";
+  }
+  // A plugin that failed to load is the likelier cause than a typo.
+  if (!refused_.empty()) {
+    message += " (" + std::to_string(refused_.size()) + " plugin file" + (refused_.size() == 1 ? " was" : "s were") +
+               " refused; see `narrowgap plugins`)";
+  }
+  const auto [file, line] = splitWhere(where);
+  throw InputError(file, line, kindKey(kind) + ".plugin", message);
+}
+
+std::unique_ptr<CollisionWorld> PluginRegistry::createCollision(const std::string& name, const CollisionSetup& setup,
+                                                                const PluginOptions& options) const {
+  const LoadedPlugin& p = require(PluginKind::kCollision, name);
+  return createGuarded<CollisionWorld>(p, [&] { return p.descriptor->create_collision(setup, options); });
+}
+
+std::unique_ptr<IkSolver> PluginRegistry::createIk(const std::string& name, const IkSetup& setup,
+                                                   const PluginOptions& options) const {
+  const LoadedPlugin& p = require(PluginKind::kIk, name);
+  return createGuarded<IkSolver>(p, [&] { return p.descriptor->create_ik(setup, options); });
+}
+
+std::unique_ptr<PathPlanner> PluginRegistry::createPlanner(const std::string& name, const PlannerSetup& setup,
+                                                           const PluginOptions& options) const {
+  const LoadedPlugin& p = require(PluginKind::kPlanner, name);
+  return createGuarded<PathPlanner>(p, [&] { return p.descriptor->create_planner(setup, options); });
+}
+
+}  // namespace narrowgap
