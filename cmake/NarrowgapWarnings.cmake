@@ -3,6 +3,11 @@
 # and UBSan. Dependencies' headers come in as SYSTEM and are not held to them.
 function(narrowgap_project_target target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror -Wno-error=deprecated-declarations)
+  # GCC 12 reports bogus -Wrestrict on std::string concatenation at -O2/-O3
+  # (GCC bug 105329, fixed in GCC 13).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(NARROWGAP_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)

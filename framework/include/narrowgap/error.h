@@ -25,10 +25,16 @@ class InputError : public std::runtime_error {
   const std::string& key() const { return key_; }
 
   static std::string format(const std::string& file, int line, const std::string& key, const std::string& message) {
+    // Built with append: GCC 12 at -O3 warns falsely (-Wrestrict) on chained operator+.
     std::string out;
-    if (!file.empty()) out += file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
-    if (!key.empty()) out += key + ": ";
-    return out + message;
+    if (!file.empty()) {
+      out.append(file);
+      if (line > 0) out.append(":").append(std::to_string(line));
+      out.append(": ");
+    }
+    if (!key.empty()) out.append(key).append(": ");
+    out.append(message);
+    return out;
   }
 
  private:
