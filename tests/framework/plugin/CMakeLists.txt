@@ -1,1 +1,62 @@
-# Tests of framework/src/plugin.
+# Tests of framework/src/plugin: the dlopen host against small fixture
+# libraries. The fixtures are built into this test folder, never into the real
+# plugin folder, so `narrowgap plugins` does not list them; tests/cli points
+# NARROWGAP_PLUGIN_PATH at them (see the global properties below).
+set(fixture_dir "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+set(shadow_dir "${CMAKE_CURRENT_BINARY_DIR}/fixtures-shadow")
+
+# Like narrowgap_add_plugin, but into `OUTPUT_DIRECTORY` and not installed.
+function(narrowgap_add_test_plugin name)
+  cmake_parse_arguments(ARG "" "OUTPUT_DIRECTORY" "SOURCES;DEFINITIONS" ${ARGN})
+  set(target narrowgap_test_${name})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE narrowgap::framework)
+  target_compile_definitions(${target} PRIVATE ${ARG_DEFINITIONS})
+  set_target_properties(${target} PROPERTIES
+    PREFIX "lib"
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY "${ARG_OUTPUT_DIRECTORY}")
+  narrowgap_project_target(${target})
+  set_property(GLOBAL APPEND PROPERTY NARROWGAP_TEST_PLUGIN_TARGETS ${target})
+endfunction()
+
+# Valid plugins, one per kind.
+narrowgap_add_test_plugin(dummy_collision SOURCES fixtures/dummy_collision.cpp OUTPUT_DIRECTORY "${fixture_dir}")
+narrowgap_add_test_plugin(dummy_ik SOURCES fixtures/dummy_ik.cpp OUTPUT_DIRECTORY "${fixture_dir}")
+narrowgap_add_test_plugin(dummy_planner SOURCES fixtures/dummy_planner.cpp OUTPUT_DIRECTORY "${fixture_dir}")
+# The same kind and name again, in a folder searched later: shadowed.
+narrowgap_add_test_plugin(dummy_collision_again SOURCES fixtures/dummy_collision.cpp OUTPUT_DIRECTORY "${shadow_dir}"
+  DEFINITIONS NARROWGAP_FIXTURE_VERSION="9.9.9")
+# Hand-written descriptors the host must refuse.
+narrowgap_add_test_plugin(api_two SOURCES fixtures/hand_written_descriptor.cpp OUTPUT_DIRECTORY "${fixture_dir}"
+  DEFINITIONS NARROWGAP_FIXTURE_API_MAJOR=2 NARROWGAP_FIXTURE_NAME="api_two")
+narrowgap_add_test_plugin(newer_minor SOURCES fixtures/hand_written_descriptor.cpp OUTPUT_DIRECTORY "${fixture_dir}"
+  DEFINITIONS NARROWGAP_FIXTURE_API_MINOR=99 NARROWGAP_FIXTURE_NAME="newer_minor")
+narrowgap_add_test_plugin(odd_kind SOURCES fixtures/hand_written_descriptor.cpp OUTPUT_DIRECTORY "${fixture_dir}"
+  DEFINITIONS NARROWGAP_FIXTURE_KIND=7 NARROWGAP_FIXTURE_NAME="odd_kind")
+narrowgap_add_test_plugin(no_factory SOURCES fixtures/hand_written_descriptor.cpp OUTPUT_DIRECTORY "${fixture_dir}"
+  DEFINITIONS NARROWGAP_FIXTURE_NAME="no_factory")
+# A plain shared library without the entry point.
+add_library(narrowgap_test_plain SHARED fixtures/plain_library.cpp)
+set_target_properties(narrowgap_test_plain PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${fixture_dir}")
+narrowgap_project_target(narrowgap_test_plain)
+set_property(GLOBAL APPEND PROPERTY NARROWGAP_TEST_PLUGIN_TARGETS narrowgap_test_plain)
+set_property(GLOBAL PROPERTY NARROWGAP_TEST_PLUGIN_DIRS "${fixture_dir}" "${shadow_dir}")
+
+narrowgap_add_test(plugin_registry_test
+  SOURCES
+    discovery_test.cpp
+    search_path_test.cpp
+    require_test.cpp
+    create_test.cpp
+    nearest_name_test.cpp
+  LIBRARIES narrowgap::framework
+  LABELS framework plugin)
+target_include_directories(plugin_registry_test PRIVATE "${PROJECT_SOURCE_DIR}/framework/src/plugin")
+target_compile_definitions(plugin_registry_test PRIVATE
+  NARROWGAP_TEST_FIXTURE_DIR="${fixture_dir}"
+  NARROWGAP_TEST_SHADOW_DIR="${shadow_dir}"
+  NARROWGAP_TEST_BUILD_PLUGIN_DIR="${NARROWGAP_PLUGIN_BUILD_DIR}")
+get_property(fixture_targets GLOBAL PROPERTY NARROWGAP_TEST_PLUGIN_TARGETS)
+add_dependencies(plugin_registry_test ${fixture_targets})
