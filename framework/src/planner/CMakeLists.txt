@@ -1,2 +1,7 @@
 target_sources(narrowgap_framework PRIVATE
-  study_runner.cpp)
+  insertion_planner.cpp
+  path_resampling.cpp
+  pose_evaluator.cpp
+  result_writer.cpp
+  study_runner.cpp
+  study_setup.cpp)

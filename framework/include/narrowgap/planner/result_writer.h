@@ -1,0 +1,39 @@
+// The result folder of a run (the contract of STUDY_FORMAT.md): result.json,
+// trajectory.csv and study.effective.yaml, written to a scratch folder and
+// moved into place whole, so a failed run never leaves half a result.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "narrowgap/path_planner.h"
+#include "narrowgap/planner/insertion_planner.h"
+#include "narrowgap/planner/study_setup.h"
+
+namespace narrowgap {
+
+// Everything one run found, for one or both hands.
+struct RunRecord {
+  std::string status;  // success | no_plan | error
+  std::string reason;
+  std::vector<HandPlan> hands;  // in the order tried
+  int chosen = -1;              // index into hands of the reported plan, -1 if none planned
+  std::map<Side, PathResult> sphere_paths;
+  std::map<Side, std::vector<Eigen::Vector3d>> waypoints;
+  std::map<Side, Eigen::VectorXd> q_I;
+  std::map<std::string, double> timing_s;  // stage -> seconds, with "total"
+};
+
+// The result.json document.
+nlohmann::json resultJson(const Study& study, const PreparedStudy& prepared, const RunRecord& record);
+
+// Writes the folder `dir` (replacing an earlier result there).
+void writeResultFolder(const std::filesystem::path& dir, const Study& study, const PreparedStudy& prepared,
+                       const RunRecord& record);
+
+}  // namespace narrowgap

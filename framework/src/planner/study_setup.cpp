@@ -1,0 +1,210 @@
+#include "narrowgap/planner/study_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "narrowgap/error.h"
+#include "narrowgap/manikin/builder.h"
+#include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/scene/mesh_io.h"
+
+namespace narrowgap {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+// Margin of the sphere planner's workspace around everything of the study.
+constexpr double kWorkspaceMarginMm = 150.0;
+
+// An InputError at a "file:line" location as kept by Study::where().
+InputError errorAt(const std::string& where, const std::string& key, const std::string& message) {
+  const auto colon = where.rfind(':');
+  if (colon != std::string::npos && colon + 1 < where.size() &&
+      std::all_of(where.begin() + static_cast<long>(colon) + 1, where.end(), ::isdigit)) {
+    return InputError(where.substr(0, colon), std::stoi(where.substr(colon + 1)), key, message);
+  }
+  return InputError(where, 0, key, message);
+}
+
+std::shared_ptr<const ManikinModel> buildModel(const Study& study) {
+  const ManikinSpec& spec = study.manikin;
+  if (spec.model == "default") return buildDefaultManikin(spec.stature_mm.value_or(1755.0));
+  return loadManikinFile(spec.model_file);
+}
+
+void applyJointOverrides(const Study& study, const ManikinModel& model, Eigen::VectorXd& q) {
+  for (const auto& [name, value] : study.manikin.joints_deg) {
+    const std::string key = "manikin.joints." + name;
+    const int i = model.jointIndex(name);
+    if (i < 0) throw errorAt(study.where(key), key, "no joint of that name in manikin " + model.name);
+    const Link& link = model.links[i];
+    const double v = link.type == JointType::kRevolute ? value * kDegToRad : value;
+    if (v < link.lower - 1e-9 || v > link.upper + 1e-9) {
+      const double k = link.type == JointType::kRevolute ? 1.0 / kDegToRad : 1.0;
+      throw errorAt(study.where(key), key,
+                    "expected a value in [" + std::to_string(link.lower * k) + ", " + std::to_string(link.upper * k) +
+                        "], got " + std::to_string(value));
+    }
+    q[i] = v;
+  }
+}
+
+void extend(Aabb& box, const Aabb& other) {
+  box.min_mm = box.min_mm.cwiseMin(other.min_mm);
+  box.max_mm = box.max_mm.cwiseMax(other.max_mm);
+}
+
+Aabb studyWorkspace(const Study& study, const ManikinModel& model, const Eigen::VectorXd& q) {
+  KinematicsData data(model);
+  forwardKinematics(model, data, q);
+  updateShapes(model, data);
+  Aabb box;
+  box.min_mm = box.max_mm = study.task.goal_mm;
+  for (std::size_t s = 0; s < model.body.shapes.size(); ++s) extend(box, shapeBounds(model.body.shapes[s].shape, data.X_WS[s]));
+  if (study.task.start_mm) extend(box, Aabb{*study.task.start_mm, *study.task.start_mm});
+  for (const Obstacle& o : study.scene.obstacles) extend(box, shapeBounds(o.shape, o.X_WO));
+  box.min_mm.array() -= kWorkspaceMarginMm;
+  box.max_mm.array() += kWorkspaceMarginMm;
+  return box;
+}
+
+StackInfo stackInfo(const Study& study, const PluginRegistry& registry) {
+  const auto version = [&](PluginKind kind, const std::string& name) {
+    const LoadedPlugin* p = registry.find(kind, name);
+    return p ? p->version : std::string();
+  };
+  StackInfo info;
+  info.collision = study.stack.collision.plugin;
+  info.collision_version = version(PluginKind::kCollision, info.collision);
+  info.ik = study.stack.ik.plugin;
+  info.ik_version = version(PluginKind::kIk, info.ik);
+  info.planner = study.stack.planner.plugin;
+  info.planner_version = version(PluginKind::kPlanner, info.planner);
+  return info;
+}
+
+const std::string& obstacleName(const SceneGeometry& scene, int index) {
+  static const std::string unknown = "(unknown)";
+  return index >= 0 && index < static_cast<int>(scene.obstacles.size()) ? scene.obstacles[index].name : unknown;
+}
+
+// Bad input that only the collision backend can see: the sphere S at the goal
+// and at the start, the manikin at its initial configuration.
+void checkTaskGeometry(const Study& study, const PreparedStudy& prepared) {
+  CollisionWorld& world = *prepared.backends.collision;
+  const double radius = 0.5 * study.parameters.sphere_diameter_mm;
+  int obstacle = -1;
+  const double at_goal = world.sphereDistance(study.task.goal_mm, radius, &obstacle);
+  if (at_goal <= 0.0) {
+    throw errorAt(study.where("task.goal"), "task.goal",
+                  "expected a point where the sphere S (diameter " + std::to_string(study.parameters.sphere_diameter_mm) +
+                      " mm) is free, got a goal inside or touching obstacle '" + obstacleName(*prepared.scene, obstacle) +
+                      "' (sphere clearance " + std::to_string(at_goal) + " mm)");
+  }
+  if (study.task.start_mm) {
+    const double at_start = world.sphereDistance(*study.task.start_mm, radius, &obstacle);
+    if (at_start <= 0.0) {
+      throw errorAt(study.where("task.start"), "task.start",
+                    "expected a collision-free start p_I, got one inside or touching obstacle '" +
+                        obstacleName(*prepared.scene, obstacle) + "'");
+    }
+  }
+  KinematicsData data(*prepared.model);
+  forwardKinematics(*prepared.model, data, prepared.q_standing);
+  updateShapes(*prepared.model, data);
+  world.setBodyPoses(data.X_WS);
+  const ShapeDistance d = world.minBodyDistance(DistanceQuery{});
+  if (d.distance_mm <= 0.0) {
+    throw errorAt(study.where("manikin.position"), "manikin",
+                  "expected a collision-free initial configuration, got link '" +
+                      prepared.model->body.shapes[d.shape].link_name + "' in obstacle '" +
+                      obstacleName(*prepared.scene, d.obstacle) + "' (depth " + std::to_string(-d.distance_mm) +
+                      " mm)");
+  }
+}
+
+}  // namespace
+
+Backends Backends::clone() const {
+  Backends out;
+  out.collision = collision->clone();
+  out.ik = ik->clone();
+  out.planner = planner->clone();
+  return out;
+}
+
+PreparedStudy prepareStudy(const Study& study, const PluginRegistry& registry) {
+  PreparedStudy prepared;
+  prepared.model = buildModel(study);
+  const ManikinModel& model = *prepared.model;
+  prepared.q_standing =
+      standingConfiguration(model, study.manikin.position_mm, study.manikin.yaw_deg * kDegToRad);
+  applyJointOverrides(study, model, prepared.q_standing);
+
+  auto scene = std::make_shared<SceneGeometry>(study.scene);
+  scene->workspace = studyWorkspace(study, model, prepared.q_standing);
+  prepared.scene = scene;
+
+  CollisionSetup collision_setup{prepared.scene, std::shared_ptr<const BodyGeometry>(prepared.model, &model.body)};
+  prepared.backends.collision =
+      registry.createCollision(study.stack.collision.plugin, collision_setup, study.stack.collision.options);
+  prepared.backends.ik = registry.createIk(study.stack.ik.plugin, IkSetup{prepared.model}, study.stack.ik.options);
+  prepared.backends.planner =
+      registry.createPlanner(study.stack.planner.plugin, PlannerSetup{prepared.scene}, study.stack.planner.options);
+  prepared.stack = stackInfo(study, registry);
+
+  if (study.task.hand == "auto") {
+    prepared.hands = {Side::kRight, Side::kLeft};
+  } else {
+    prepared.hands = {study.task.hand == "left" ? Side::kLeft : Side::kRight};
+  }
+  checkTaskGeometry(study, prepared);
+  return prepared;
+}
+
+IkProblem handIkProblem(const ManikinModel& model, Side side, const std::string& foot_lock,
+                        const Eigen::VectorXd& q_feet) {
+  const HandInfo& hand = model.hand(side);
+  KinematicsData data(model);
+  forwardKinematics(model, data, q_feet);
+  updateFrames(model, data);
+
+  IkProblem problem;
+  FrameTarget fingertip;
+  fingertip.frame = hand.end_effector;
+  problem.targets.push_back(fingertip);
+
+  std::vector<Side> locked;
+  if (foot_lock == "right" || foot_lock == "both") locked.push_back(Side::kRight);
+  if (foot_lock == "left" || foot_lock == "both") locked.push_back(Side::kLeft);
+
+  // The links both legs hang from (the root joints and the pelvis) may move
+  // only when a foot is locked to hold the body up.
+  const int right_sole_link = model.frames[model.right_foot.sole].link;
+  const int left_sole_link = model.frames[model.left_foot.sole].link;
+  std::set<int> free;
+  for (int link : model.chain(model.frames[hand.end_effector].link)) {
+    const bool trunk_base = model.isAncestor(link, right_sole_link) && model.isAncestor(link, left_sole_link);
+    if (link != hand.wrist_rotation && (!trunk_base || !locked.empty())) free.insert(link);
+  }
+  Eigen::Vector2d support = Eigen::Vector2d::Zero();
+  for (Side s : locked) {
+    const int sole = model.foot(s).sole;
+    for (int link : model.chain(model.frames[sole].link)) free.insert(link);
+    FrameTarget foot;
+    foot.frame = sole;
+    foot.p_W = data.X_WF[sole].translation();
+    foot.orientation = FrameTarget::Orientation::kVerticalAxisFree;
+    foot.R_W = data.X_WF[sole].linear();
+    problem.targets.push_back(foot);
+    support += foot.p_W.head<2>() / static_cast<double>(locked.size());
+  }
+  problem.free_joints.assign(free.begin(), free.end());
+  problem.balance = !locked.empty();
+  problem.support_center_W = support;
+  problem.support_radius_mm = locked.size() == 2 ? 120.0 : 80.0;
+  return problem;
+}
+
+}  // namespace narrowgap
