@@ -1,4 +1,5 @@
 target_sources(narrowgap_framework PRIVATE
+  compare.cpp
   insertion_planner.cpp
   path_resampling.cpp
   pose_evaluator.cpp

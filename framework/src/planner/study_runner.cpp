@@ -167,8 +167,4 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
   return RunOutcome{success ? RunStatus::kSuccess : RunStatus::kNoPlan, record.reason, settings.output_dir};
 }
 
-void compareStacks(const Study&, const PluginRegistry&, const CompareSettings&) {
-  throw std::runtime_error("narrowgap compare is not available yet");
-}
-
 }  // namespace narrowgap
