@@ -1,1 +1,13 @@
 # Tests of framework/src/planner.
+narrowgap_add_test(planner_path_resampling_test
+  SOURCES path_resampling_test.cpp
+  LIBRARIES narrowgap::framework
+  LABELS unit)
+
+# End-to-end runs of the shipped studies on the real plugins (reduced
+# parameters), checked independently of the planner's own bookkeeping.
+narrowgap_add_test(planner_study_test
+  SOURCES study_run_test.cpp
+  LIBRARIES narrowgap::framework nlohmann_json::nlohmann_json
+  LABELS integration)
+add_dependencies(planner_study_test narrowgap_collision_fcl narrowgap_ik_ceres narrowgap_planner_ompl)

@@ -1,0 +1,204 @@
+// End-to-end: the shipped studies planned on the real plugins, and the
+// returned motion re-checked here, independently of the planner's own
+// bookkeeping: densely for collisions with a fresh collision backend, the
+// fingertip against the gap box, and every joint against its limits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "narrowgap/error.h"
+#include "narrowgap/manikin/builder.h"
+#include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/planner/study_runner.h"
+#include "narrowgap/planner/study_setup.h"
+#include "narrowgap/study/study.h"
+
+namespace narrowgap {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kSource = NARROWGAP_SOURCE_DIR;
+
+// Parameters small enough for CI, large enough to exercise every stage.
+const std::vector<std::string> kReduced = {"parameters.theta_step=15", "parameters.n1=4", "parameters.n2=40",
+                                           "parameters.threads=2"};
+
+const PluginRegistry& registry() {
+  static const PluginRegistry r = PluginRegistry::discoverDefault();
+  return r;
+}
+
+struct Run {
+  RunOutcome outcome;
+  json result;
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::string csv;
+};
+
+Run runStudyFile(const fs::path& file, std::vector<std::string> overrides, const std::string& tag) {
+  const Study study = loadStudy(file, overrides);
+  RunSettings settings;
+  settings.output_dir = fs::path(NARROWGAP_BINARY_DIR) / "test-out" / tag;
+  settings.quiet = true;
+  Run run;
+  run.outcome = runStudy(study, registry(), settings);
+  std::ifstream result(settings.output_dir / "result.json");
+  run.result = json::parse(result);
+  std::ifstream csv(settings.output_dir / "trajectory.csv");
+  std::stringstream text;
+  text << csv.rdbuf();
+  run.csv = text.str();
+  std::istringstream lines(run.csv);
+  std::string line;
+  std::getline(lines, line);
+  std::istringstream head(line);
+  for (std::string cell; std::getline(head, cell, ',');) run.header.push_back(cell);
+  while (std::getline(lines, line)) {
+    std::istringstream row(line);
+    std::vector<double> values;
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+    run.rows.push_back(values);
+  }
+  return run;
+}
+
+// q from a trajectory row: columns 1..dof are the joints in model order, in
+// degrees (mm for prismatic joints).
+Eigen::VectorXd configuration(const ManikinModel& model, const Run& run, std::size_t row) {
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < model.dof(); ++i) {
+    EXPECT_EQ(run.header[1 + i], model.links[i].joint_name);
+    const double v = run.rows[row][1 + i];
+    q[i] = model.links[i].type == JointType::kRevolute ? v * std::numbers::pi / 180.0 : v;
+  }
+  return q;
+}
+
+double signedDistance(const ManikinModel& model, CollisionWorld& world, const Eigen::VectorXd& q) {
+  KinematicsData data(model);
+  forwardKinematics(model, data, q);
+  updateShapes(model, data);
+  world.setBodyPoses(data.X_WS);
+  return world.minBodyDistance(DistanceQuery{}).distance_mm;
+}
+
+void expectValidMotion(const fs::path& study_file, const Run& run) {
+  const Study study = loadStudy(study_file);
+  const auto model = buildDefaultManikin(study.manikin.stature_mm.value_or(1755.0));
+  auto scene = std::make_shared<SceneGeometry>(study.scene);
+  auto world = registry().createCollision(
+      "fcl", CollisionSetup{scene, std::shared_ptr<const BodyGeometry>(model, &model->body)}, {});
+  ASSERT_GE(run.rows.size(), 2u);
+
+  // Joint limits, at every configuration.
+  std::vector<Eigen::VectorXd> motion;
+  for (std::size_t k = 0; k < run.rows.size(); ++k) {
+    motion.push_back(configuration(*model, run, k));
+    for (int i = 0; i < model->dof(); ++i) {
+      EXPECT_GE(motion.back()[i], model->links[i].lower - 1e-6) << model->links[i].joint_name << " at " << k;
+      EXPECT_LE(motion.back()[i], model->links[i].upper + 1e-6) << model->links[i].joint_name << " at " << k;
+    }
+  }
+  // Collision free at each configuration and at states between them, the
+  // joints interpolated in steps of at most 0.05 degree or 0.5 mm.
+  for (std::size_t k = 0; k < motion.size(); ++k) {
+    ASSERT_GT(signedDistance(*model, *world, motion[k]), 0.0) << "configuration " << k;
+    if (k == 0) continue;
+    const Eigen::VectorXd dq = motion[k] - motion[k - 1];
+    double steps = 1.0;
+    for (int i = 0; i < model->dof(); ++i) {
+      const double res = model->links[i].type == JointType::kRevolute ? 0.05 * std::numbers::pi / 180.0 : 0.5;
+      steps = std::max(steps, std::ceil(std::abs(dq[i]) / res));
+    }
+    for (int s = 1; s < steps; ++s) {
+      ASSERT_GT(signedDistance(*model, *world, motion[k - 1] + (s / steps) * dq), 0.0)
+          << "between configurations " << k - 1 << " and " << k;
+    }
+  }
+  // The final fingertip (recomputed by forward kinematics) inside the gap box.
+  KinematicsData data(*model);
+  forwardKinematics(*model, data, motion.back());
+  updateFrames(*model, data);
+  const Side side = run.result["hand"] == "left" ? Side::kLeft : Side::kRight;
+  const Eigen::Vector3d tip = data.X_WF[model->hand(side).end_effector].translation();
+  ASSERT_TRUE(study.task.gap.has_value());
+  const GapRegion& gap = *study.task.gap;
+  const Eigen::Vector3d r = gap.rpy_deg * std::numbers::pi / 180.0;
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  const Eigen::Vector3d local = R.transpose() * (tip - gap.center_mm);
+  for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(local[a]), 0.5 * gap.size_mm[a]) << "axis " << a;
+  // The csv's fingertip columns agree with forward kinematics.
+  const auto& last = run.rows.back();
+  EXPECT_NEAR((Eigen::Vector3d(last[model->dof() + 1], last[model->dof() + 2], last[model->dof() + 3]) - tip).norm(),
+              0.0, 1e-3);
+}
+
+class ShippedStudy : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedStudy, PlansAValidMotionIntoTheGap) {
+  const fs::path file = kSource / "configs" / "studies" / (GetParam() + ".yaml");
+  const Run run = runStudyFile(file, kReduced, GetParam());
+  ASSERT_EQ(run.result["status"], "success") << run.result.value("reason", "");
+  EXPECT_EQ(run.outcome.status, RunStatus::kSuccess);
+  EXPECT_TRUE(run.result["success"].get<bool>());
+  EXPECT_TRUE(run.result["inside_gap"].get<bool>());
+  EXPECT_GT(run.result["min_signed_distance"].get<double>(), 0.0);
+  expectValidMotion(file, run);
+}
+
+INSTANTIATE_TEST_SUITE_P(Configs, ShippedStudy,
+                         ::testing::Values("engine_bay_pipes", "compression_fitting", "headlight_bulb"));
+
+TEST(StudyRun, SameSeedSameResultWhateverTheThreadCount) {
+  const fs::path file = kSource / "configs" / "studies" / "engine_bay_pipes.yaml";
+  auto one = kReduced;
+  one.back() = "parameters.threads=1";
+  const Run a = runStudyFile(file, one, "threads1");
+  const Run b = runStudyFile(file, kReduced, "threads2");
+  const Run c = runStudyFile(file, kReduced, "threads2-again");
+  EXPECT_EQ(a.csv, b.csv);
+  EXPECT_EQ(b.csv, c.csv);
+  EXPECT_EQ(a.result["angles"], b.result["angles"]);
+  EXPECT_EQ(a.result["best_theta"], b.result["best_theta"]);
+}
+
+TEST(StudyRun, SlotNarrowerThanAFingerHasNoPlan) {
+  const Run run = runStudyFile(kSource / "tests" / "data" / "planner" / "narrow_slot.yaml", kReduced, "narrow_slot");
+  EXPECT_EQ(run.outcome.status, RunStatus::kNoPlan);
+  EXPECT_EQ(run.result["status"], "no_plan");
+  EXPECT_FALSE(run.result["success"].get<bool>());
+  EXPECT_FALSE(run.result.value("reason", "").empty());
+}
+
+TEST(StudyRun, GoalInsideAnObstacleIsBadInputNamingIt) {
+  const fs::path file = kSource / "tests" / "data" / "planner" / "goal_in_obstacle.yaml";
+  try {
+    const Study study = loadStudy(file);
+    validateStudy(study, registry());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("goal_in_obstacle.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("task.goal"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("obstacle '"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StudyRun, StartInCollisionIsBadInput) {
+  const fs::path file = kSource / "tests" / "data" / "planner" / "start_in_collision.yaml";
+  const Study study = loadStudy(file);
+  EXPECT_THROW(validateStudy(study, registry()), InputError);
+}
+
+}  // namespace
+}  // namespace narrowgap
