@@ -1,0 +1,34 @@
+#include <system_error>
+
+#include "commands.h"
+#include "narrowgap/error.h"
+
+namespace narrowgap::cli {
+
+void addStudyArguments(CLI::App& command, std::string& study_file, std::vector<std::string>& overrides) {
+  command.add_option("study", study_file, "The study file (YAML)")->required()->type_name("STUDY.yaml");
+  // One KEY=VALUE per --set, so that `--set a=1 study.yaml` does not swallow the study.
+  command
+      .add_option("--set", overrides,
+                  "Override a study key by its dotted path, the value read as YAML "
+                  "(e.g. --set stack.collision.plugin=ode); repeatable")
+      ->type_name("KEY=VALUE")
+      ->expected(1)
+      ->take_all();
+}
+
+Study loadStudyFile(const std::string& study_file, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::exists(study_file, ec)) throw InputError(study_file, 0, "", "no such study file");
+  if (std::filesystem::is_directory(study_file, ec)) throw InputError(study_file, 0, "", "is a folder, not a study file");
+  return loadStudy(study_file, overrides);
+}
+
+std::filesystem::path resolveOutputDir(const Study& study, const std::string& out_flag) {
+  if (!out_flag.empty()) return out_flag;
+  if (study.output_dir && !study.output_dir->empty()) return *study.output_dir;
+  const std::string name = study.name.empty() ? study.file.stem().string() : study.name;
+  return std::filesystem::path("out") / name;
+}
+
+}  // namespace narrowgap::cli
