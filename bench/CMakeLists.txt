@@ -1,2 +1,5 @@
 # Google Benchmark programs (Release builds); see bench/README.md.
 find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(collision)
+endif()
