@@ -1,0 +1,233 @@
+#include "ceres_ik.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace narrowgap {
+namespace {
+
+const ManikinModel& requireModel(const std::shared_ptr<const ManikinModel>& model) {
+  if (!model) throw std::invalid_argument("ceres IK: IkSetup::model is null");
+  return *model;
+}
+
+ceres::Solver::Options makeSolverOptions(const CeresIkOptions& o) {
+  ceres::Solver::Options s;
+  s.minimizer_type = ceres::TRUST_REGION;
+  s.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  s.linear_solver_type = o.linear_solver == "dense_qr" ? ceres::DENSE_QR : ceres::DENSE_NORMAL_CHOLESKY;
+  s.num_threads = 1;
+  s.logging_type = ceres::SILENT;
+  s.minimizer_progress_to_stdout = false;
+  s.function_tolerance = o.function_tolerance;
+  s.gradient_tolerance = o.gradient_tolerance;
+  s.parameter_tolerance = o.parameter_tolerance;
+  s.max_num_iterations = o.max_iterations;
+  s.update_state_every_iteration = true;  // StageStop measures the current iterate
+  s.initial_trust_region_radius = o.initial_trust_region_radius;
+  s.max_trust_region_radius = std::max(1.0e16, o.initial_trust_region_radius);
+  std::string why;
+  if (!s.IsValid(&why)) throw OptionsError("", "", "ceres IK: invalid solver options: " + why);
+  return s;
+}
+
+int iterationsOf(const ceres::Solver::Summary& summary) {
+  return std::max(0, static_cast<int>(summary.iterations.size()) - 1);  // iteration 0 is the start
+}
+
+}  // namespace
+
+CeresIk::CeresIk(const IkSetup& setup, const PluginOptions& options)
+    : CeresIk(setup.model, CeresIkOptions::fromPluginOptions(options)) {}
+
+CeresIk::CeresIk(std::shared_ptr<const ManikinModel> model, const CeresIkOptions& options)
+    : model_(std::move(model)),
+      options_(options),
+      solver_options_(makeSolverOptions(options)),
+      context_(ceres::Context::Create()),
+      data_(requireModel(model_)) {
+  solver_options_.callbacks.push_back(&stop_);
+}
+
+ceres::CallbackReturnType CeresIk::StageStop::operator()(const ceres::IterationSummary& summary) {
+  if (summary.iteration == 0 || !summary.step_is_successful || !problem) return ceres::SOLVER_CONTINUE;
+  if (!(summary.cost_change <= relative_tolerance * summary.cost)) return ceres::SOLVER_CONTINUE;
+  return owner_.measure(*problem) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+}
+
+bool CeresIk::measure(const IkProblem& problem) {
+  cost_->fullConfiguration(x_.data(), data_.q);
+  forwardKinematics(*model_, data_, data_.q);
+  updateFrames(*model_, data_);
+  measureTargets(data_, problem, errors_);
+  return errors_.all_met;
+}
+
+IkCapabilities CeresIk::capabilities() const {
+  IkCapabilities c;
+  c.orientation_targets = true;
+  c.vertical_axis_free = true;
+  c.balance = true;
+  c.obstacle_avoidance = true;
+  c.self_collision_avoidance = true;
+  return c;
+}
+
+std::unique_ptr<IkSolver> CeresIk::clone() const { return std::make_unique<CeresIk>(model_, options_); }
+
+void CeresIk::rebuild(IkLayout layout) {
+  problem_.reset();
+  pinned_manifold_.reset();
+  cost_ = std::make_unique<IkCost>(*model_, std::move(layout));
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  po.context = context_.get();
+  problem_ = std::make_unique<ceres::Problem>(po);
+  const std::vector<int>& free = cost_->layout().free;
+  x_.assign(free.size(), 0.0);
+  if (free.empty()) return;
+  problem_->AddResidualBlock(cost_.get(), nullptr, x_.data());
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    problem_->SetParameterLowerBound(x_.data(), static_cast<int>(k), model_->links[free[k]].lower);
+    problem_->SetParameterUpperBound(x_.data(), static_cast<int>(k), model_->links[free[k]].upper);
+  }
+}
+
+ceres::Solver::Summary CeresIk::runStage(const IkProblem& problem, const IkWeights& weights, int iterations) {
+  cost_->setProblem(&problem, &q_warm_, weights);
+  stop_.problem = &problem;
+  solver_options_.max_num_iterations = iterations;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options_, problem_.get(), &summary);
+  return summary;
+}
+
+bool CeresIk::pinBlockingBounds() {
+  // A joint at a bound blocks the projected Levenberg-Marquardt step when the
+  // cost's gradient pushes it outward: Ceres computes the step as if it could
+  // move, clips it, and the clipped step fails. Pinning such joints lets the
+  // others take proper Gauss-Newton steps.
+  const std::vector<int>& free = cost_->layout().free;
+  const int n = static_cast<int>(free.size());
+  const int m = cost_->num_residuals();
+  residuals_.resize(m);
+  jacobian_.resize(static_cast<std::size_t>(m) * n);
+  const double* parameters[] = {x_.data()};
+  double* jacobians[] = {jacobian_.data()};
+  if (!cost_->Evaluate(parameters, residuals_.data(), jacobians)) return false;
+  std::vector<int> pinned;
+  for (int k = 0; k < n; ++k) {
+    double g = 0.0;
+    for (int i = 0; i < m; ++i) g += jacobian_[static_cast<std::size_t>(i) * n + k] * residuals_[i];
+    const Link& link = model_->links[free[k]];
+    if ((x_[k] <= link.lower && g > 0.0) || (x_[k] >= link.upper && g < 0.0)) pinned.push_back(k);
+  }
+  if (pinned.empty() || static_cast<int>(pinned.size()) == n) return false;
+  pinned_manifold_ = std::make_unique<ceres::SubsetManifold>(n, pinned);
+  problem_->SetManifold(x_.data(), pinned_manifold_.get());
+  return true;
+}
+
+void CeresIk::unpin() {
+  if (!pinned_manifold_) return;
+  problem_->SetManifold(x_.data(), nullptr);
+  pinned_manifold_.reset();
+}
+
+IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
+  IkResult result;
+  const ManikinModel& model = *model_;
+  if (q.size() != model.dof() || !q.allFinite()) {
+    result.message = "warm start must hold " + std::to_string(model.dof()) + " finite values";
+    return result;
+  }
+  IkLayout layout;
+  std::string why;
+  if (!IkLayout::make(model, problem, options_.self_collision_slots, layout, &why)) {
+    result.message = why;
+    return result;
+  }
+  if (!cost_ || !(cost_->layout() == layout)) rebuild(std::move(layout));
+  const std::vector<int>& free = cost_->layout().free;
+
+  q_warm_ = q;
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    const Link& link = model.links[free[k]];
+    x_[k] = std::clamp(q[free[k]], link.lower, link.upper);
+  }
+
+  IkWeights full;
+  full.target_sqrt = std::sqrt(options_.target_weight);
+  full.orientation_length_mm = options_.orientation_length_mm;
+  full.balance_sqrt = std::sqrt(options_.balance_weight);
+  full.repulsive_scale = options_.obstacle_scale;
+  full.distance_floor_mm = options_.distance_floor_mm;
+  IkWeights final_stage = full;
+  final_stage.comfort_scale *= options_.final_stage_scale;
+  final_stage.balance_sqrt *= std::sqrt(options_.final_stage_scale);
+  final_stage.repulsive_scale *= options_.final_stage_scale;
+  cost_->setProblem(&problem, &q_warm_, full);
+
+  // Stage 1, the full objective, always runs (comfort and repulsion matter even
+  // when the warm start meets the targets). The final stage runs only while a
+  // target is missed: once as is, then up to twice with the joints that block
+  // it at their bounds pinned.
+  const int allowed = std::min(problem.max_iterations, options_.max_iterations);
+  int budget = allowed;
+  ceres::TerminationType last = ceres::CONVERGENCE;
+  bool failed = false;
+  int stages_run = 0;
+  const bool final_stages = options_.final_stage_scale < 1.0;
+  for (int stage = 0; stage < 4 && !free.empty() && budget > 0; ++stage) {
+    if (stage > 0 && (errors_.all_met || !final_stages)) break;
+    if (stage > 1 && !pinBlockingBounds()) break;
+    stop_.relative_tolerance =
+        stage == 0 ? options_.soft_relative_tolerance : std::numeric_limits<double>::infinity();
+    const int cap = stage == 0 ? std::min(budget, options_.first_stage_iterations) : budget;
+    const ceres::Solver::Summary summary = runStage(problem, stage == 0 ? full : final_stage, cap);
+    unpin();
+    ++stages_run;
+    const int used = iterationsOf(summary);
+    result.iterations += used;
+    budget -= std::max(1, used);
+    last = summary.termination_type;
+    if (!summary.IsSolutionUsable()) {
+      failed = true;
+      result.message = "ceres stage " + std::to_string(stage + 1) + " failed: " + summary.message;
+      break;
+    }
+    result.objective = summary.final_cost;
+    result.message = "ceres stage " + std::to_string(stage + 1) + ": " + summary.message;
+    measure(problem);
+  }
+  stop_.problem = nullptr;
+
+  if (failed) {
+    // Numerical failure: q stays the warm start, and the errors are its own.
+    forwardKinematics(model, data_, q);
+    updateFrames(model, data_);
+    measureTargets(data_, problem, errors_);
+    result.status = IkStatus::kFailed;
+  } else {
+    if (stages_run == 0) {
+      measure(problem);  // nothing was solved: report the warm start
+      result.message = free.empty() ? "no free joint" : "no iteration allowed";
+    }
+    for (std::size_t k = 0; k < free.size(); ++k) q[free[k]] = x_[k];
+    if (errors_.all_met) {
+      result.status = IkStatus::kConverged;
+    } else if (last == ceres::NO_CONVERGENCE || budget <= 0) {
+      result.status = IkStatus::kMaxIterations;
+    } else {
+      result.status = IkStatus::kStalled;
+    }
+  }
+  result.position_error_mm = errors_.position_mm;
+  result.orientation_error_rad = errors_.orientation_rad;
+  result.targets_met = errors_.met;
+  return result;
+}
+
+}  // namespace narrowgap

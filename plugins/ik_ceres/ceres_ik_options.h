@@ -1,0 +1,66 @@
+// Options of the `ceres` IK backend, with their defaults and units, parsed
+// from a study's `stack.ik.options` in exactly one place (fromPluginOptions).
+//
+// Weights are chosen for q in rad (revolute) and mm (prismatic), positions in
+// mm, and the manikin's comfort weights of order 1 per rad^2: a target residual
+// of sqrt(target_weight) per mm makes a 0.1 mm miss cost (0.1 * 100)^2 = 100,
+// far above a comfort term of (0.5 rad)^2 = 0.25, so the comfort optimum biases
+// the targets by well under a micrometre; the final stage (see ceres_ik.h)
+// removes what bias remains.
+#pragma once
+
+#include <string>
+
+#include "narrowgap/options.h"
+
+namespace narrowgap {
+
+struct CeresIkOptions {
+  // Upper bound on the Levenberg-Marquardt iterations of one solve (both
+  // stages together); the effective bound is min(this, IkProblem::max_iterations).
+  int max_iterations = 100;
+  // Weight of a target's position residual, per mm^2 (residual sqrt(w) * mm).
+  double target_weight = 1.0e4;
+  // Length that turns an orientation error (rad) into a position-like one, mm
+  // per rad: 0.1 degree weighs as 0.17 mm.
+  double orientation_length_mm = 100.0;
+  // Weight of the balance hinge, per mm^2 of horizontal COM excursion beyond
+  // the support radius.
+  double balance_weight = 10.0;
+  // Multiplies eta of the repulsive potential (Eq. 3) for obstacles and for
+  // self-collision pairs: 1 keeps the paper's scaling relative to comfort.
+  double obstacle_scale = 1.0;
+  // Distances below this are continued linearly (mm), so that a touching or
+  // penetrating shape is still pushed out with a finite gradient.
+  double distance_floor_mm = 1.0;
+  // The closest self-collision pairs kept as residuals in one evaluation.
+  int self_collision_slots = 8;
+  // The first stage stops once every target is met and an accepted step has
+  // lowered the cost by less than this fraction: comfort and repulsion need
+  // not be optimal to the last digit, and along a trace the next solve goes
+  // on from there.
+  double soft_relative_tolerance = 1.0e-2;
+  // At most this many iterations for the first stage, so that a long walk
+  // toward comfort leaves the final stage room to meet the targets.
+  int first_stage_iterations = 10;
+  // When the first stage misses a target, a second stage multiplies comfort,
+  // balance and repulsion by this factor and solves again from there.
+  double final_stage_scale = 1.0e-4;
+  // "dense_normal_cholesky" or "dense_qr".
+  std::string linear_solver = "dense_normal_cholesky";
+  // Levenberg-Marquardt's starting trust region. Large, so that a warm start
+  // takes Gauss-Newton steps at once: a small one damps the motion in the
+  // targets' null space (comfort, repulsion) by the targets' curvature and
+  // costs a dozen iterations to grow.
+  double initial_trust_region_radius = 1.0e4;
+  // Ceres convergence tolerances, loose enough for warm starts.
+  double function_tolerance = 1.0e-8;
+  double gradient_tolerance = 1.0e-10;
+  double parameter_tolerance = 1.0e-9;
+
+  // Reads every key above from `options` and rejects unknown ones (throws
+  // OptionsError naming the key).
+  static CeresIkOptions fromPluginOptions(const PluginOptions& options);
+};
+
+}  // namespace narrowgap
