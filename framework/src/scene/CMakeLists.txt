@@ -1,1 +1,6 @@
-# Sources of this area are added here with target_sources(narrowgap_framework PRIVATE ...).
+target_sources(narrowgap_framework PRIVATE
+  mesh_io.cpp
+  point_inside.cpp
+  rpy.cpp
+  shape_bounds.cpp
+  workspace.cpp)

@@ -1,1 +1,9 @@
-# Sources of this area are added here with target_sources(narrowgap_framework PRIVATE ...).
+target_sources(narrowgap_framework PRIVATE
+  did_you_mean.cpp
+  effective_yaml.cpp
+  node_reader.cpp
+  overrides.cpp
+  scene_reader.cpp
+  source_node.cpp
+  study.cpp
+  study_loader.cpp)

@@ -1,1 +1,6 @@
 # Tests of framework/src/study.
+narrowgap_add_test(study_load_test SOURCES load_test.cpp LIBRARIES narrowgap::framework LABELS study)
+narrowgap_add_test(study_errors_test SOURCES errors_test.cpp file_errors_test.cpp
+  LIBRARIES narrowgap::framework LABELS study)
+narrowgap_add_test(study_overrides_test SOURCES overrides_test.cpp LIBRARIES narrowgap::framework LABELS study)
+narrowgap_add_test(study_effective_test SOURCES effective_test.cpp LIBRARIES narrowgap::framework LABELS study)

@@ -73,17 +73,25 @@ struct StudyParameters {
   int top_n = 3;
 };
 
+// Where a mesh obstacle came from (its vertices are already scaled), so that
+// the effective study can name the file again.
+struct MeshSource {
+  std::filesystem::path file;  // resolved: relative to the file that named it, or absolute
+  double scale = 1.0;
+};
+
 struct Study {
   std::string name;
   std::string description;
   std::filesystem::path file;         // the study file as given
   SceneGeometry scene;                // obstacles placed in the world (workspace filled by the planner)
   std::filesystem::path scene_file;   // when the scene was included from a file
+  std::map<std::string, MeshSource> mesh_sources;  // mesh obstacles: obstacle name -> file and scale
   ManikinSpec manikin;
   TaskSpec task;
   StackSpec stack;
   StudyParameters parameters;
-  std::optional<std::filesystem::path> output_dir;
+  std::optional<std::filesystem::path> output_dir;  // as written: relative to the current directory
 
   // "file:line" of a key by its dotted path ("task.goal", "scene.obstacles.2"),
   // for errors found after parsing (a goal inside an obstacle); the file alone

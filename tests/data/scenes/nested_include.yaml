@@ -1,0 +1,2 @@
+# Scene files do not include other scene files.
+file: pipes.yaml
