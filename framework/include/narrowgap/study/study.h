@@ -93,9 +93,11 @@ struct Study {
   StudyParameters parameters;
   std::optional<std::filesystem::path> output_dir;  // as written: relative to the current directory
 
-  // "file:line" of a key by its dotted path ("task.goal", "scene.obstacles.2"),
-  // for errors found after parsing (a goal inside an obstacle); the file alone
-  // when the key was not written.
+  // "file:line" of a key by its dotted path ("task.goal", "scene.obstacles.2",
+  // list items by 0-based index), or "--set KEY" for a value from --set, for
+  // errors found after parsing (a goal inside an obstacle); the file alone
+  // when the key was not written (the scene file for scene.obstacles... of an
+  // included scene).
   std::string where(const std::string& dotted_key) const;
   std::map<std::string, std::string> locations;  // dotted key -> "file:line"
 };
@@ -103,10 +105,14 @@ struct Study {
 // Reads, validates and returns a study. `overrides` are "key=value" strings
 // of --set (dotted path, value read as YAML), applied before validation.
 // Every problem throws InputError with file, line, key, expected and got.
+// The rules (required keys, ranges, path resolution, --set) are in
+// docs/study_format_details.md. Meshes are loaded here; plugin names, joint
+// names and the manikin file's content are checked later by their users.
 Study loadStudy(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 // The effective study, every default filled in, as YAML text (written next to
-// results as study.effective.yaml).
+// results as study.effective.yaml): the scene inline, paths absolute, read
+// back by loadStudy into the same study from any folder.
 std::string effectiveStudyYaml(const Study& study);
 
 }  // namespace narrowgap
