@@ -2,4 +2,5 @@
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_subdirectory(collision)
+  add_subdirectory(ik)
 endif()
