@@ -1,0 +1,5 @@
+// Registers the fcl collision backend with the plugin host.
+#include "fcl_world.h"
+#include "narrowgap/plugin.h"
+
+NARROWGAP_REGISTER_COLLISION_PLUGIN("fcl", "0.1.0", "FCL 0.7 with libccd", narrowgap::fcl_backend::FclWorld)

@@ -1,0 +1,391 @@
+#include "mesh_obstacle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace narrowgap::fcl_backend {
+namespace {
+
+constexpr double kTouch_mm = 1e-9;  // bounding volumes this near a query are visited for crossings
+
+// Ray directions for parity tests: irrational-looking so that axis-aligned
+// CAD edges are rarely hit exactly.
+const Vec3 kRayDirections[] = {
+    Vec3(0.5773991, 0.5771803, 0.5774215).normalized(), Vec3(-0.2672612, 0.8017837, -0.5345225).normalized(),
+    Vec3(0.8164966, -0.4082483, 0.4082483).normalized(), Vec3(-0.7071068, -0.0012345, 0.7071067).normalized(),
+    Vec3(0.1240347, -0.9922779, -0.0012879).normalized()};
+
+std::uint64_t edgeKey(int i, int j) {
+  const auto lo = static_cast<std::uint64_t>(std::min(i, j));
+  const auto hi = static_cast<std::uint64_t>(std::max(i, j));
+  return (lo << 32) | hi;
+}
+
+double angleAt(const Vec3& p, const Vec3& q, const Vec3& r) {
+  const Vec3 u = q - p;
+  const Vec3 v = r - p;
+  const double nu = u.norm();
+  const double nv = v.norm();
+  if (nu <= 0.0 || nv <= 0.0) return 0.0;
+  return std::acos(std::clamp(u.dot(v) / (nu * nv), -1.0, 1.0));
+}
+
+// A degenerate RSS holding the segment [a, b]: its rectangle is the segment.
+fcl::RSSd segmentRss(const Vec3& a, const Vec3& b) {
+  fcl::RSSd rss;
+  const Vec3 d = b - a;
+  const double length = d.norm();
+  const Vec3 x = length > 0.0 ? Vec3(d / length) : Vec3(Vec3::UnitX());
+  const Vec3 helper = std::abs(x.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 y = x.cross(helper).normalized();
+  rss.axis.col(0) = x;
+  rss.axis.col(1) = y;
+  rss.axis.col(2) = x.cross(y);
+  rss.To = a;
+  rss.l[0] = length;
+  rss.l[1] = 0.0;
+  rss.r = 0.0;
+  return rss;
+}
+
+// Distance from p to an RSS (rectangle in frame T, corner at To, swept by r).
+double pointRssDistance(const Vec3& p, const fcl::RSSd& rss) {
+  const Vec3 local = rss.axis.transpose() * (p - rss.To);
+  const double dx = local.x() - std::clamp(local.x(), 0.0, rss.l[0]);
+  const double dy = local.y() - std::clamp(local.y(), 0.0, rss.l[1]);
+  return std::max(0.0, std::sqrt(dx * dx + dy * dy + local.z() * local.z()) - rss.r);
+}
+
+}  // namespace
+
+MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_mm), triangles_(mesh.triangles) {
+  if (vertices_.empty() || triangles_.empty()) {
+    throw std::invalid_argument("mesh " + mesh.source + " has no triangles");
+  }
+  const int nv = static_cast<int>(vertices_.size());
+  for (const auto& t : triangles_) {
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] < 0 || t[k] >= nv) throw std::invalid_argument("mesh " + mesh.source + ": vertex index out of range");
+    }
+  }
+  box_min_ = box_max_ = vertices_[0];
+  for (const auto& v : vertices_) {
+    box_min_ = box_min_.cwiseMin(v);
+    box_max_ = box_max_.cwiseMax(v);
+  }
+
+  model_ = std::make_shared<MeshModel>();
+  std::vector<fcl::Vector3d> points(vertices_.begin(), vertices_.end());
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(triangles_.size());
+  for (const auto& t : triangles_) tris.emplace_back(t[0], t[1], t[2]);
+  if (model_->beginModel(static_cast<int>(tris.size()), nv) != fcl::BVH_OK ||
+      model_->addSubModel(points, tris) != fcl::BVH_OK || model_->endModel() != fcl::BVH_OK) {
+    throw std::runtime_error("FCL could not build the BVH of mesh " + mesh.source);
+  }
+  model_->computeLocalAABB();
+
+  // Topology: closed when every edge has two triangles, oriented when they
+  // run along it in opposite directions.
+  std::unordered_map<std::uint64_t, std::vector<int>> edge_triangles;  // triangle * 3 + local edge
+  edge_triangles.reserve(triangles_.size() * 2);
+  for (int i = 0; i < triangleCount(); ++i) {
+    for (int k = 0; k < 3; ++k) edge_triangles[edgeKey(triangles_[i][k], triangles_[i][(k + 1) % 3])].push_back(3 * i + k);
+  }
+  closed_ = true;
+  oriented_ = true;
+  for (const auto& [key, uses] : edge_triangles) {
+    if (uses.size() != 2) {
+      closed_ = oriented_ = false;
+      break;
+    }
+    const auto& t0 = triangles_[uses[0] / 3];
+    const auto& t1 = triangles_[uses[1] / 3];
+    if (t0[uses[0] % 3] == t1[uses[1] % 3]) oriented_ = false;  // both run from the same vertex
+  }
+
+  face_normals_.resize(triangles_.size());
+  double volume6 = 0.0;  // six times the signed volume
+  for (int i = 0; i < triangleCount(); ++i) {
+    const Vec3& a = vertices_[triangles_[i][0]];
+    const Vec3& b = vertices_[triangles_[i][1]];
+    const Vec3& c = vertices_[triangles_[i][2]];
+    const Vec3 n = (b - a).cross(c - a);
+    const double nn = n.norm();
+    face_normals_[i] = nn > 0.0 ? Vec3(n / nn) : Vec3(Vec3::Zero());
+    volume6 += a.dot(b.cross(c));
+  }
+  if (oriented_ && volume6 < 0.0) {
+    for (auto& n : face_normals_) n = -n;  // wound inward: flip so normals point out
+  }
+
+  if (oriented_) {
+    vertex_normals_.assign(vertices_.size(), Vec3::Zero());
+    for (int i = 0; i < triangleCount(); ++i) {
+      const auto& t = triangles_[i];
+      for (int k = 0; k < 3; ++k) {
+        const double angle = angleAt(vertices_[t[k]], vertices_[t[(k + 1) % 3]], vertices_[t[(k + 2) % 3]]);
+        vertex_normals_[t[k]] += angle * face_normals_[i];
+      }
+    }
+    edge_normals_.resize(triangles_.size());
+    for (const auto& [key, uses] : edge_triangles) {
+      const Vec3 n = face_normals_[uses[0] / 3] + face_normals_[uses[1] / 3];
+      for (int u : uses) edge_normals_[u / 3][u % 3] = n;
+    }
+  }
+}
+
+template <typename Visit>
+void MeshObstacle::traverse(const Vec3& a, const Vec3& b, double& limit, const Visit& visit) const {
+  const bool is_point = a == b;
+  const fcl::RSSd segment = is_point ? fcl::RSSd() : segmentRss(a, b);
+  const fcl::RSSd* query = is_point ? nullptr : &segment;
+  thread_local std::vector<std::pair<int, double>> stack;
+  stack.clear();
+  const double root = lowerBound(0, a, query);
+  if (root > limit) return;
+  stack.emplace_back(0, root);
+  while (!stack.empty()) {
+    const auto [id, bound] = stack.back();
+    stack.pop_back();
+    if (bound > limit) continue;
+    const auto& node = model_->getBV(id);
+    if (node.isLeaf()) {
+      if (visit(node.primitiveId(), limit)) return;
+      continue;
+    }
+    const int left = node.leftChild();
+    const int right = node.rightChild();
+    const double dl = lowerBound(left, a, query);
+    const double dr = lowerBound(right, a, query);
+    // Push the farther first so the nearer is searched first and tightens `limit`.
+    if (dl <= dr) {
+      if (dr <= limit) stack.emplace_back(right, dr);
+      if (dl <= limit) stack.emplace_back(left, dl);
+    } else {
+      if (dl <= limit) stack.emplace_back(left, dl);
+      if (dr <= limit) stack.emplace_back(right, dr);
+    }
+  }
+}
+
+double MeshObstacle::lowerBound(int node, const Vec3& a, const fcl::RSSd* segment) const {
+  const fcl::RSSd& rss = model_->getBV(node).bv.rss;
+  return segment ? rss.distance(*segment) : pointRssDistance(a, rss);
+}
+
+bool MeshObstacle::nearest(const Vec3& a, const Vec3& b, double limit, MeshNearest* out) const {
+  const bool is_point = a == b;
+  double best = limit;
+  bool found = false;
+  traverse(a, b, best, [&](int tri, double& lim) {
+    const Vec3& va = vertices_[triangles_[tri][0]];
+    const Vec3& vb = vertices_[triangles_[tri][1]];
+    const Vec3& vc = vertices_[triangles_[tri][2]];
+    Vec3 ps;
+    Vec3 pt;
+    double d;
+    if (is_point) {
+      ps = a;
+      pt = closestPointOnTriangle(a, va, vb, vc);
+      d = (ps - pt).norm();
+    } else {
+      const SegmentTriangle st = closestSegmentTriangle(a, b, va, vb, vc);
+      ps = st.p_segment;
+      pt = st.p_triangle;
+      d = std::sqrt(st.distance_sq);
+    }
+    if (d < lim || (!found && d <= lim)) {
+      lim = d;
+      found = true;
+      out->distance = d;
+      out->p_query = ps;
+      out->p_surface = pt;
+      out->triangle = tri;
+    }
+    return d <= 0.0;  // nothing is nearer than a crossing
+  });
+  return found;
+}
+
+bool MeshObstacle::touches(const Vec3& a, const Vec3& b) const {
+  MeshNearest n;
+  return nearest(a, b, kTouch_mm, &n);
+}
+
+Vec3 MeshObstacle::pseudoNormal(int triangle, const Vec3& p) const {
+  const auto& t = triangles_[triangle];
+  TriangleFeature feature;
+  closestPointOnTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &feature);
+  if (!oriented_) return face_normals_[triangle];
+  switch (feature) {
+    case TriangleFeature::kFace: return face_normals_[triangle];
+    case TriangleFeature::kVertexA: return vertex_normals_[t[0]];
+    case TriangleFeature::kVertexB: return vertex_normals_[t[1]];
+    case TriangleFeature::kVertexC: return vertex_normals_[t[2]];
+    case TriangleFeature::kEdgeAB: return edge_normals_[triangle][0];
+    case TriangleFeature::kEdgeBC: return edge_normals_[triangle][1];
+    case TriangleFeature::kEdgeCA: return edge_normals_[triangle][2];
+  }
+  return face_normals_[triangle];
+}
+
+bool MeshObstacle::insideNear(const MeshNearest& nearest) const {
+  if (!closed_) return false;
+  if (!oriented_) return parityInside(nearest.p_query);
+  return pseudoNormal(nearest.triangle, nearest.p_query).dot(nearest.p_query - nearest.p_surface) < 0.0;
+}
+
+bool MeshObstacle::contains(const Vec3& p) const {
+  if (!closed_) return false;
+  if ((p.array() < box_min_.array()).any() || (p.array() > box_max_.array()).any()) return false;
+  return parityInside(p);
+}
+
+bool MeshObstacle::parityInside(const Vec3& p) const {
+  const double reach = 2.0 * ((box_max_ - box_min_).norm() + (p - 0.5 * (box_min_ + box_max_)).norm()) + 1.0;
+  int votes_inside = 0;
+  int votes = 0;
+  for (const Vec3& dir : kRayDirections) {
+    const Vec3 end = p + reach * dir;
+    int count = 0;
+    bool ambiguous = false;
+    double limit = kTouch_mm;
+    traverse(p, end, limit, [&](int tri, double&) {
+      const auto& t = triangles_[tri];
+      double s;
+      if (segmentCrossesTriangle(p, end, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &s, &ambiguous)) ++count;
+      return ambiguous;
+    });
+    if (!ambiguous) return count % 2 == 1;
+    ++votes;
+    if (count % 2 == 1) ++votes_inside;
+  }
+  return 2 * votes_inside > votes;  // every ray was ambiguous: the point is on the surface, either answer is fair
+}
+
+std::vector<double> MeshObstacle::crossings(const Vec3& a, const Vec3& b) const {
+  std::vector<double> ts;
+  double limit = kTouch_mm;
+  traverse(a, b, limit, [&](int tri, double&) {
+    const auto& t = triangles_[tri];
+    double s;
+    bool ambiguous = false;
+    if (segmentCrossesTriangle(a, b, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &s, &ambiguous)) {
+      ts.push_back(s);
+    }
+    return false;
+  });
+  std::sort(ts.begin(), ts.end());
+  // A crossing through a shared edge is found in both triangles.
+  const double merge = 1e-9;
+  ts.erase(std::unique(ts.begin(), ts.end(), [&](double x, double y) { return y - x <= merge; }), ts.end());
+  return ts;
+}
+
+double MeshObstacle::depth(const Vec3& p, MeshNearest* nearest_out) const {
+  nearest(p, p, std::numeric_limits<double>::infinity(), nearest_out);
+  return nearest_out->distance;
+}
+
+bool MeshObstacle::axisDistance(const Vec3& a, const Vec3& b, double limit, bool solid, AxisDistance* out) const {
+  const bool solid_here = solid && closed_;
+  const bool is_point = a == b;
+
+  // The deepest of some candidate points known to be inside.
+  auto deepest = [&](std::initializer_list<Vec3> candidates, const std::vector<Vec3>& more) {
+    double best = -1.0;
+    MeshNearest best_near;
+    auto consider = [&](const Vec3& p) {
+      MeshNearest n;
+      const double d = depth(p, &n);
+      if (d > best) {
+        best = d;
+        best_near = n;
+      }
+    };
+    for (const auto& p : candidates) consider(p);
+    for (const auto& p : more) consider(p);
+    out->phi = -best;
+    out->p_axis = best_near.p_query;
+    out->q = best_near.p_surface;
+    out->n = best > 0.0 ? Vec3((out->q - out->p_axis) / best) : pseudoNormal(best_near.triangle, out->p_axis);
+  };
+
+  MeshNearest near;
+  const bool found = nearest(a, b, limit, &near);
+  if (!found) {
+    // Nothing within the limit; only a solid can still hold the axis inside.
+    // An axis that crosses nothing is wholly on the side of its end a.
+    if (!solid_here || !contains(a)) return false;
+    deepest({a, b}, {});
+    return true;
+  }
+  if (near.distance > 0.0) {
+    if (solid_here && insideNear(near)) {
+      deepest({a, b}, {});
+      return true;
+    }
+    out->phi = near.distance;
+    out->p_axis = near.p_query;
+    out->q = near.p_surface;
+    out->n = (near.p_query - near.p_surface) / near.distance;
+    return true;
+  }
+
+  // The axis touches or crosses the surface.
+  auto touching = [&] {
+    out->phi = 0.0;
+    out->p_axis = near.p_query;
+    out->q = near.p_surface;
+    out->n = pseudoNormal(near.triangle, near.p_query);
+  };
+  if (is_point) {
+    touching();
+    return true;
+  }
+  const std::vector<double> ts = crossings(a, b);
+  if (solid_here) {
+    std::vector<Vec3> inside_points;
+    std::vector<double> bounds = {0.0};
+    bounds.insert(bounds.end(), ts.begin(), ts.end());
+    bounds.push_back(1.0);
+    for (std::size_t i = 0; i + 1 < bounds.size(); ++i) {
+      if (bounds[i + 1] - bounds[i] <= 1e-9) continue;
+      // Interior stretches are judged at their midpoints, end stretches at the ends.
+      const double t = i == 0 ? 0.0 : (i + 2 == bounds.size() ? 1.0 : 0.5 * (bounds[i] + bounds[i + 1]));
+      const Vec3 p = a + t * (b - a);
+      if (contains(p)) inside_points.push_back(p);
+    }
+    if (inside_points.empty()) {
+      touching();
+    } else {
+      deepest({}, inside_points);
+    }
+    return true;
+  }
+  // A surface: the stub past the crossing must be pulled back through it.
+  const double length = (b - a).norm();
+  double stub = -1.0;
+  for (double t : ts) {
+    const double s = std::min(t, 1.0 - t) * length;
+    if (s > stub) {
+      stub = s;
+      out->q = a + t * (b - a);
+      out->p_axis = t < 0.5 ? a : b;
+    }
+  }
+  if (stub <= 0.0) {
+    touching();
+    return true;
+  }
+  out->phi = -stub;
+  out->n = (out->q - out->p_axis) / stub;
+  return true;
+}
+
+}  // namespace narrowgap::fcl_backend

@@ -1,0 +1,118 @@
+// A triangle mesh obstacle: FCL's BVHModel<OBBRSS> for the geometry and the
+// bounding-volume tree, traversed here with exact point and segment to
+// triangle closed forms (FCL's own shape-versus-mesh distance runs GJK per
+// triangle, 5-15x slower, and has no true penetration depth).
+//
+// Solidity. A mesh whose every edge is shared by exactly two triangles is
+// `closed`; it then bounds a solid, and a point is inside when a ray from it
+// crosses the surface an odd number of times (parity; ambiguous rays through
+// edges or vertices are cast again in another direction). When the closed
+// mesh is also consistently oriented, the side of a point whose nearest
+// surface point is known comes from the angle-weighted pseudo-normal of the
+// nearest feature (Baerentzen & Aanaes 2005), with no ray. A mesh that is not
+// closed is a surface only.
+//
+// All queries are in the mesh's own frame M, mm. The object is immutable
+// after construction and may be shared between threads.
+#pragma once
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "closest_points.h"
+#include "narrowgap/geometry.h"
+
+namespace narrowgap::fcl_backend {
+
+using MeshModel = fcl::BVHModel<fcl::OBBRSSd>;
+
+// The nearest surface point of a query point or segment.
+struct MeshNearest {
+  double distance = std::numeric_limits<double>::infinity();
+  Vec3 p_query = Vec3::Zero();    // on the query segment
+  Vec3 p_surface = Vec3::Zero();  // on the mesh
+  int triangle = -1;
+};
+
+// The signed distance from the solid (or the surface) to a segment's points:
+// phi = min over the segment's points p of sd(p). `p_axis` is where it is
+// reached, `q` the surface point paired with it, `n` the outward direction
+// (moving p_axis along n increases phi).
+struct AxisDistance {
+  double phi = std::numeric_limits<double>::infinity();
+  Vec3 p_axis = Vec3::Zero();
+  Vec3 q = Vec3::Zero();
+  Vec3 n = Vec3::UnitZ();
+};
+
+class MeshObstacle {
+ public:
+  explicit MeshObstacle(const TriangleMesh& mesh);
+
+  const std::shared_ptr<MeshModel>& model() const { return model_; }
+  bool closed() const { return closed_; }
+  bool oriented() const { return oriented_; }
+  const Vec3& boxMin() const { return box_min_; }
+  const Vec3& boxMax() const { return box_max_; }
+  int triangleCount() const { return static_cast<int>(triangles_.size()); }
+
+  // Nearest surface point of the segment [a, b] (a point when a == b) if
+  // nearer than `limit`; distance 0 when the segment touches or crosses.
+  bool nearest(const Vec3& a, const Vec3& b, double limit, MeshNearest* out) const;
+
+  // True when [a, b] touches or crosses the surface.
+  bool touches(const Vec3& a, const Vec3& b) const;
+
+  // Parity test; false for a mesh that is not closed.
+  bool contains(const Vec3& p) const;
+
+  // Sorted parameters in [0, 1] where [a, b] crosses the surface.
+  std::vector<double> crossings(const Vec3& a, const Vec3& b) const;
+
+  // The signed distance of the axis [a, b] (a point when a == b) when below
+  // `limit`. With `solid` and a closed mesh, points inside are negative:
+  // -(depth of the deepest of the axis ends and of the midpoints of the
+  // inside stretches between crossings), which is exact when the deepest axis
+  // point is one of these (an end poking in: the usual case) and otherwise a
+  // lower bound of the depth. For a surface, an axis crossing it reads
+  // -(the length from the crossing to the nearer axis end), the most
+  // crossing if several.
+  bool axisDistance(const Vec3& a, const Vec3& b, double limit, bool solid, AxisDistance* out) const;
+
+  // Unit outward normal of a triangle (zero for a degenerate one).
+  const Vec3& faceNormal(int triangle) const { return face_normals_[triangle]; }
+  // Outward pseudo-normal at the point of `triangle` nearest to p.
+  Vec3 pseudoNormal(int triangle, const Vec3& p) const;
+
+  // Mesh vertices, for tests of vertices against a box.
+  const std::vector<Vec3>& vertices() const { return vertices_; }
+
+ private:
+  // Visits every triangle whose bounding volume lies within `limit` of the
+  // segment [a, b], nearest first; visit(triangle, limit) may lower limit and
+  // returns true to stop.
+  template <typename Visit>
+  void traverse(const Vec3& a, const Vec3& b, double& limit, const Visit& visit) const;
+  bool insideNear(const MeshNearest& nearest) const;
+  bool parityInside(const Vec3& p) const;
+  double depth(const Vec3& p, MeshNearest* nearest) const;
+  double lowerBound(int node, const Vec3& a, const fcl::RSSd* segment) const;
+
+  std::shared_ptr<MeshModel> model_;
+  std::vector<Vec3> vertices_;
+  std::vector<Eigen::Vector3i> triangles_;
+  std::vector<Vec3> face_normals_;
+  std::vector<Vec3> vertex_normals_;
+  std::vector<std::array<Vec3, 3>> edge_normals_;  // per triangle: edges ab, bc, ca
+  Vec3 box_min_ = Vec3::Zero();
+  Vec3 box_max_ = Vec3::Zero();
+  bool closed_ = false;
+  bool oriented_ = false;
+};
+
+}  // namespace narrowgap::fcl_backend
