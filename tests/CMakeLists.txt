@@ -2,3 +2,4 @@
 include(NarrowgapTesting)
 add_subdirectory(framework)
 add_subdirectory(plugins)
+add_subdirectory(cli)

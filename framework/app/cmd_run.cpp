@@ -19,6 +19,7 @@ struct RunArguments {
 int runCommand(const RunArguments& args) {
   const Study study = loadStudyFile(args.study_file, args.overrides);
   const PluginRegistry registry = PluginRegistry::discoverDefault();
+  requireStackPlugins(study, registry);
   RunSettings settings;
   settings.output_dir = resolveOutputDir(study, args.out);
   settings.quiet = args.quiet;

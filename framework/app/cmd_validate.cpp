@@ -17,6 +17,7 @@ struct ValidateArguments {
 int validateCommand(const ValidateArguments& args) {
   const Study study = loadStudyFile(args.study_file, args.overrides);
   const PluginRegistry registry = PluginRegistry::discoverDefault();
+  requireStackPlugins(study, registry);
   validateStudy(study, registry);
   const std::size_t n = study.scene.obstacles.size();
   std::cout << args.study_file << ": ok (" << n << (n == 1 ? " obstacle" : " obstacles") << ", stack "

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "narrowgap/plugin/registry.h"
 #include "narrowgap/study/study.h"
 
 namespace narrowgap::cli {
@@ -38,6 +39,10 @@ void addStudyArguments(CLI::App& command, std::string& study_file, std::vector<s
 
 // Loads the study; a missing file is bad input like any other.
 Study loadStudyFile(const std::string& study_file, const std::vector<std::string>& overrides);
+
+// Checks that the study's stack plugins exist, naming the study's file and line
+// of each entry when one does not (the creation calls cannot know the line).
+void requireStackPlugins(const Study& study, const PluginRegistry& registry);
 
 // --out if given, else the study's output.dir, else out/<study name>.
 std::filesystem::path resolveOutputDir(const Study& study, const std::string& out_flag);

@@ -24,6 +24,12 @@ Study loadStudyFile(const std::string& study_file, const std::vector<std::string
   return loadStudy(study_file, overrides);
 }
 
+void requireStackPlugins(const Study& study, const PluginRegistry& registry) {
+  registry.require(PluginKind::kCollision, study.stack.collision.plugin, study.stack.collision.where);
+  registry.require(PluginKind::kIk, study.stack.ik.plugin, study.stack.ik.where);
+  registry.require(PluginKind::kPlanner, study.stack.planner.plugin, study.stack.planner.where);
+}
+
 std::filesystem::path resolveOutputDir(const Study& study, const std::string& out_flag) {
   if (!out_flag.empty()) return out_flag;
   if (study.output_dir && !study.output_dir->empty()) return *study.output_dir;

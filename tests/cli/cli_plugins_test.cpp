@@ -1,0 +1,67 @@
+// `narrowgap plugins`: found plugins by kind, refused files with reasons.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "cli_process.h"
+
+namespace narrowgap::test {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+// The output line that starts with "  <file>:", or empty.
+std::string lineFor(const std::string& output, const std::string& file) {
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("  " + file + ":", 0) == 0) return line;
+  }
+  return {};
+}
+
+std::string fixtureFolder(int i) {
+  const std::string path = fixturePluginPath();
+  const std::size_t colon = path.find(':');
+  return i == 0 ? path.substr(0, colon) : path.substr(colon + 1);
+}
+
+TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReasons) {
+  ScratchDir extra;
+  const std::string garbage =
+      extra.write("libnarrowgap_test_text.so", "plain text pretending to be a plugin, long enough for an ELF header\n")
+          .string();
+  const CliResult r = runCli({"plugins"}, {{"NARROWGAP_PLUGIN_PATH", fixturePluginPath() + ":" + extra.path().string()}});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("collision plugins:"));
+  EXPECT_THAT(r.output, HasSubstr("ik plugins:"));
+  EXPECT_THAT(r.output, HasSubstr("planner plugins:"));
+  const std::string fixtures = fixtureFolder(0);
+  EXPECT_THAT(r.output, HasSubstr("dummy  1.0.0  test fixture: a world without obstacles  " + fixtures +
+                                  "/libnarrowgap_test_dummy_collision.so"));
+  EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_test_dummy_ik.so"));
+  EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_test_dummy_planner.so"));
+  EXPECT_THAT(r.output, HasSubstr("refused:"));
+
+  const auto reason = [&](const std::string& file) { return lineFor(r.output, file); };
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_api_two.so"), HasSubstr("built against plugin API 2."));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_newer_minor.so"), HasSubstr("newer than this host's"));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_odd_kind.so"), HasSubstr("unknown kind"));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_no_factory.so"), HasSubstr("no create_collision factory"));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_plain.so"), HasSubstr("no entry point"));
+  EXPECT_THAT(reason(fixtureFolder(1) + "/libnarrowgap_test_dummy_collision_again.so"),
+              HasSubstr("shadowed by " + fixtures + "/libnarrowgap_test_dummy_collision.so"));
+  EXPECT_THAT(reason(garbage), HasSubstr("cannot load"));
+  // The search path is listed, the extra folder last.
+  EXPECT_THAT(r.output, HasSubstr("  " + extra.path().string() + "\n"));
+}
+
+TEST(CliPlugins, TestFixturesAreNotInTheRealPluginFolder) {
+  const CliResult r = runCli({"plugins"});
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, Not(HasSubstr("libnarrowgap_test_")));
+}
+
+}  // namespace
+}  // namespace narrowgap::test
