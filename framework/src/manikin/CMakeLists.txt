@@ -3,4 +3,7 @@ target_sources(narrowgap_framework PRIVATE
   kinematics.cpp
   body_setup.cpp
   default_manikin.cpp
-  standing.cpp)
+  standing.cpp
+  yaml_reader.cpp
+  manikin_file.cpp
+  manikin_writer.cpp)
