@@ -25,6 +25,10 @@ constexpr double kDragStepMm = 4.0;
 constexpr double kDragMinStepMm = 0.5;
 constexpr double kDragMaxStepMm = 8.0;
 constexpr int kDragMaxSteps = 80;
+// Going on down the path when no sample is valid at p_T: how often, and how
+// many waypoints at least each time.
+constexpr int kMaxAdvances = 8;
+constexpr std::size_t kAdvanceStride = 2;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) {
@@ -124,6 +128,45 @@ class AngleSearch {
       return finish(out, queries_before);
     }
 
+    std::mt19937_64 rng(angleSeed(params_.seed, in_.side, angle_index));
+    std::normal_distribution<double> shift(0.0, params_.sigma_mm);
+    std::size_t i_T = static_cast<std::size_t>(out.report.p_T_index);
+    for (int advance = 0;; ++advance) {
+      sampleAndInsert(q_T, theta_rad, rng, shift, out);
+      // Beyond the paper: when the first visible waypoint only grazes the
+      // opening, no shifted segment passes the test. The trace then goes on
+      // down the path ("until it is close to the opening", section 4) to the
+      // next waypoint that sees p_N, a bounded number of times.
+      if (out.report.valid_samples > 0 || advance >= kMaxAdvances) break;
+      start = Clock::now();
+      bool visible_again = false;
+      for (std::size_t k = 0; k < kAdvanceStride || !visible_again; ++k) {
+        if (++i_T + 1 >= p.size()) break;
+        q_T = predictManikinConfig(q_T, p[i_T], theta_rad, true, nullptr);
+        best.trace.push_back(q_T);
+        best.p_T = evaluator_.framePosition(q_T, hand_.end_effector);
+        ++counters_.segment_tests;
+        visible_again = !evaluator_.world().segmentHits(best.p_T, p_N);
+      }
+      out.times.trace_s += secondsSince(start);
+      if (!visible_again) break;
+      out.report.p_T_index = static_cast<int>(i_T);
+    }
+    if (best.found()) {
+      out.report.neg_dist_sum = best.neg_dist_sum;
+    } else {
+      out.report.note = "no shifted insertion segment passed the line-segment test in " +
+                        std::to_string(out.report.attempts) + " attempts";
+    }
+    return finish(out, queries_before);
+  }
+
+  // Fig. 4, lines 16-35 at q_T: up to n1 valid samples of up to n2 attempts
+  // each, each valid one inserted and scored.
+  void sampleAndInsert(const Eigen::VectorXd& q_T, double theta_rad, std::mt19937_64& rng,
+                       std::normal_distribution<double>& shift, AngleOutcome& out) {
+    AngleCandidate& best = out.candidate;
+    const Eigen::Vector3d& p_N = in_.waypoints.back();
     // The displacement vectors v_I, v_M, v_R from the middle fingertip to the
     // index, middle and ring fingertips, constant for the flat hand: taken in
     // world coordinates at q_T, where the insertion keeps the hand's orientation.
@@ -132,12 +175,9 @@ class AngleSearch {
         evaluator_.framePosition(q_T, hand_.index_tip) - best.p_T, Eigen::Vector3d::Zero(),
         evaluator_.framePosition(q_T, hand_.ring_tip) - best.p_T};
     const Eigen::Matrix3d R_hold = X_W_EF.linear();
-
-    std::mt19937_64 rng(angleSeed(params_.seed, in_.side, angle_index));
-    std::normal_distribution<double> shift(0.0, params_.sigma_mm);
     for (int i = 0; i < params_.n1; ++i) {
       // Fig. 4, lines 17-22: up to n2 attempts at a valid sample.
-      start = Clock::now();
+      auto start = Clock::now();
       std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> sample;
       for (int j = 0; j < params_.n2 && !sample; ++j) {
         ++out.report.attempts;
@@ -154,13 +194,6 @@ class AngleSearch {
       insertSample(q_T, sample->first, sample->second, theta_rad, R_hold, best);
       out.times.insertion_s += secondsSince(start);
     }
-    if (best.found()) {
-      out.report.neg_dist_sum = best.neg_dist_sum;
-    } else {
-      out.report.note = "no shifted insertion segment passed the line-segment test in " +
-                        std::to_string(out.report.attempts) + " attempts";
-    }
-    return finish(out, queries_before);
   }
 
   // Fig. 5, PREDICTMANIKINCONFIG. The paper solves Eq. 2 to the position

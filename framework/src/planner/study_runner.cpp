@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
+#include <iostream>
+#include <unistd.h>
 #include <ostream>
 #include <sstream>
 
@@ -132,9 +134,15 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
     inputs.q_I = *q_I;
     inputs.waypoints = record.waypoints[side];
     if (log) {
-      inputs.progress = [log, side](int done, int all) {
-        *log << "\r" << sideName(side) << " hand: wrist angle " << done << "/" << all << (done == all ? "\n" : "")
-             << std::flush;
+      // A live line on a terminal; one line when the sweep ends otherwise.
+      const bool live = log == &std::cerr && isatty(STDERR_FILENO);
+      inputs.progress = [log, side, live](int done, int all) {
+        if (live) {
+          *log << "\r" << sideName(side) << " hand: wrist angle " << done << "/" << all << (done == all ? "\n" : "")
+               << std::flush;
+        } else if (done == all) {
+          *log << sideName(side) << " hand: " << all << " wrist angles searched\n";
+        }
       };
     }
     HandPlan plan = planInsertion(inputs);
