@@ -4,9 +4,9 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
-#include <cctype>
 #include <array>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -22,15 +22,18 @@ namespace {
 
 std::string lowerExtension(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
 // Checks what assimp reports badly or not at all: existence, type, emptiness, permissions.
 void checkReadable(const std::filesystem::path& file, const std::string& name) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw InputError(name, 0, "", "expected an existing mesh file, got no such file");
-  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(name, 0, "", "expected a mesh file, got a directory or device");
+  if (!std::filesystem::exists(file, ec))
+    throw InputError(name, 0, "", "expected an existing mesh file, got no such file");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw InputError(name, 0, "", "expected a mesh file, got a directory or device");
   const std::string ext = lowerExtension(file);
   if (ext != ".stl" && ext != ".obj" && ext != ".ply") {
     throw InputError(name, 0, "", "expected an STL, OBJ or PLY mesh (.stl, .obj, .ply), got extension \"" + ext + "\"");
@@ -70,8 +73,9 @@ class MeshBuilder {
       Eigen::Vector3i t;
       for (int k = 0; k < 3; ++k) {
         if (face.mIndices[k] >= mesh.mNumVertices) {
-          throw InputError(name_, 0, "", "expected vertex indices below " + std::to_string(mesh.mNumVertices) + ", got " +
-                                             std::to_string(face.mIndices[k]));
+          throw InputError(name_, 0, "",
+                           "expected vertex indices below " + std::to_string(mesh.mNumVertices) + ", got " +
+                               std::to_string(face.mIndices[k]));
         }
         t[k] = index[face.mIndices[k]];
       }
@@ -95,14 +99,15 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file, 
   checkReadable(file, name);
 
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate);
+  const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     std::string format = lowerExtension(file).substr(1);
-    std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    std::transform(format.begin(), format.end(), format.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
     const std::string reason = importer.GetErrorString();
-    throw InputError(name, 0, "", "expected a valid " + format + " mesh, got a corrupt file" +
-                                      (reason.empty() ? std::string() : " (assimp: " + reason + ")"));
+    throw InputError(name, 0, "",
+                     "expected a valid " + format + " mesh, got a corrupt file" +
+                         (reason.empty() ? std::string() : " (assimp: " + reason + ")"));
   }
 
   auto mesh = std::make_shared<TriangleMesh>();

@@ -32,9 +32,9 @@ bool insideMesh(const TriangleMesh& mesh, const Eigen::Vector3d& p_S) {
   // Directions away from the axes and from each other, so that a ray through
   // an edge or a vertex of a regular mesh is unlikely; the majority of three
   // parities outvotes one ray that does.
-  static const std::array<Eigen::Vector3d, 3> kDirections = {
-      Eigen::Vector3d(0.5773, 0.5783, 0.5763).normalized(), Eigen::Vector3d(-0.3141, 0.8126, 0.4911).normalized(),
-      Eigen::Vector3d(0.7071, -0.2879, -0.6459).normalized()};
+  static const std::array<Eigen::Vector3d, 3> kDirections = {Eigen::Vector3d(0.5773, 0.5783, 0.5763).normalized(),
+                                                             Eigen::Vector3d(-0.3141, 0.8126, 0.4911).normalized(),
+                                                             Eigen::Vector3d(0.7071, -0.2879, -0.6459).normalized()};
   int inside_votes = 0;
   for (const auto& d : kDirections) {
     int crossings = 0;

@@ -23,7 +23,8 @@ Aabb shapeBounds(const Shape& shape, const Eigen::Isometry3d& X_WS) {
     case ShapeType::kCylinder: {
       // A disc of radius r with unit normal a spans r * sqrt(1 - a_i^2) along world axis i.
       const Eigen::Vector3d a = R.col(2);
-      const Eigen::Vector3d disc = (Eigen::Vector3d::Ones() - a.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt() * shape.radius_mm;
+      const Eigen::Vector3d disc =
+          (Eigen::Vector3d::Ones() - a.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt() * shape.radius_mm;
       return around(p, a.cwiseAbs() * (0.5 * shape.length_mm) + disc);
     }
     case ShapeType::kCapsule:

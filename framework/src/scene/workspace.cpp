@@ -4,7 +4,9 @@
 
 namespace narrowgap {
 
-Aabb mergeBounds(const Aabb& a, const Aabb& b) { return Aabb{a.min_mm.cwiseMin(b.min_mm), a.max_mm.cwiseMax(b.max_mm)}; }
+Aabb mergeBounds(const Aabb& a, const Aabb& b) {
+  return Aabb{a.min_mm.cwiseMin(b.min_mm), a.max_mm.cwiseMax(b.max_mm)};
+}
 
 Aabb workspaceBounds(const SceneGeometry& scene, const std::vector<Eigen::Vector3d>& points_W, double margin_mm) {
   bool empty = true;

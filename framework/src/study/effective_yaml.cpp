@@ -14,7 +14,9 @@ namespace {
 
 using study_detail::formatNumber;
 
-void number(YAML::Emitter& out, const char* key, double value) { out << YAML::Key << key << YAML::Value << formatNumber(value); }
+void number(YAML::Emitter& out, const char* key, double value) {
+  out << YAML::Key << key << YAML::Value << formatNumber(value);
+}
 
 void text(YAML::Emitter& out, const char* key, const std::string& value) {
   out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
@@ -45,8 +47,12 @@ void emitObstacle(YAML::Emitter& out, const Study& study, const Obstacle& o) {
   text(out, "name", o.name);
   out << YAML::Key << "shape" << YAML::Value << shapeTypeName(o.shape.type);
   switch (o.shape.type) {
-    case ShapeType::kBox: vector(out, "size", o.shape.size_mm); break;
-    case ShapeType::kSphere: number(out, "radius", o.shape.radius_mm); break;
+    case ShapeType::kBox:
+      vector(out, "size", o.shape.size_mm);
+      break;
+    case ShapeType::kSphere:
+      number(out, "radius", o.shape.radius_mm);
+      break;
     case ShapeType::kCylinder:
     case ShapeType::kCapsule:
       number(out, "radius", o.shape.radius_mm);

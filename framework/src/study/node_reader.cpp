@@ -111,9 +111,7 @@ Eigen::Vector2d readVector2(const SourceNode& node, const std::string& key, cons
   return readVector<2>(node, key, what);
 }
 
-bool Bounds::contains(double v) const {
-  return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-}
+bool Bounds::contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
 
 std::string Bounds::describe(const std::string& noun) const {
   const bool has_lo = lo > -1e299;
@@ -143,13 +141,14 @@ std::int64_t readInteger(const SourceNode& node, const std::string& key, const B
 Eigen::Vector3d readPositiveVector3(const SourceNode& node, const std::string& key, const std::string& what) {
   const Eigen::Vector3d v = readVector3(node, key, what);
   for (int i = 0; i < 3; ++i) {
-    if (!(v[i] > 0.0)) fail(node.children[i], joinKey(key, std::to_string(i)), "expected " + what + ", got " +
-                                                                                    node.children[i].scalar);
+    if (!(v[i] > 0.0))
+      fail(node.children[i], joinKey(key, std::to_string(i)), "expected " + what + ", got " + node.children[i].scalar);
   }
   return v;
 }
 
-std::filesystem::path resolvePath(const SourceNode& node, const std::string& text, const std::filesystem::path& study_file) {
+std::filesystem::path resolvePath(const SourceNode& node, const std::string& text,
+                                  const std::filesystem::path& study_file) {
   const std::filesystem::path written(text);
   if (written.is_absolute()) return written.lexically_normal();
   const std::filesystem::path base =

@@ -43,7 +43,8 @@ double readNumber(const SourceNode& node, const std::string& key);
 std::int64_t readInteger(const SourceNode& node, const std::string& key);
 std::string readString(const SourceNode& node, const std::string& key);
 std::string readChoice(const SourceNode& node, const std::string& key, const std::vector<std::string>& choices);
-Eigen::Vector3d readVector3(const SourceNode& node, const std::string& key, const std::string& what = "a point [x, y, z]");
+Eigen::Vector3d readVector3(const SourceNode& node, const std::string& key,
+                            const std::string& what = "a point [x, y, z]");
 Eigen::Vector2d readVector2(const SourceNode& node, const std::string& key, const std::string& what = "a point [x, y]");
 
 // Bounds on a read value; a bound is open (strict) or closed.
@@ -68,6 +69,7 @@ Eigen::Vector3d readPositiveVector3(const SourceNode& node, const std::string& k
 // A path written in a file is relative to that file's folder; one given with
 // --set, to the study file's folder (as if written in the study). Absolute
 // paths are kept. The result is lexically normalised, not made absolute.
-std::filesystem::path resolvePath(const SourceNode& node, const std::string& text, const std::filesystem::path& study_file);
+std::filesystem::path resolvePath(const SourceNode& node, const std::string& text,
+                                  const std::filesystem::path& study_file);
 
 }  // namespace narrowgap::study_detail

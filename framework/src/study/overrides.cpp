@@ -70,7 +70,12 @@ void applyOverride(SourceNode& root, const Override& o) {
   const Origin origin{"--set " + o.key, 0};
   SourceNode* node = &root;
   for (std::size_t depth = 0; depth < o.path.size(); ++depth) {
-    if (node->isNull()) *node = [&] { SourceNode m = emptyMap(node->origin); m.key = node->key; return m; }();
+    if (node->isNull())
+      *node = [&] {
+        SourceNode m = emptyMap(node->origin);
+        m.key = node->key;
+        return m;
+      }();
     if (node->isScalar() && isStackEntry(o.path, depth)) {
       // `collision: fcl` -> `collision: {plugin: fcl}`, so that its options can be set.
       SourceNode plugin = *node;
@@ -90,8 +95,10 @@ void applyOverride(SourceNode& root, const Override& o) {
       node = next != nullptr ? next : &node->set(part, emptyMap(origin));
     } else if (node->isSequence()) {
       const std::size_t index = listIndex(*node, o, depth);
-      if (index == node->children.size()) node->children.push_back(last ? o.value : emptyMap(origin));
-      else if (last) node->children[index] = o.value;
+      if (index == node->children.size())
+        node->children.push_back(last ? o.value : emptyMap(origin));
+      else if (last)
+        node->children[index] = o.value;
       if (last) return;
       node = &node->children[index];
     } else {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <utility>
 
+#include "did_you_mean.h"
 #include "narrowgap/error.h"
 #include "narrowgap/scene/mesh_io.h"
 #include "narrowgap/scene/rpy.h"
-#include "did_you_mean.h"
 #include "node_reader.h"
 
 namespace narrowgap::study_detail {
@@ -19,24 +19,26 @@ std::filesystem::path includeSceneFile(SourceNode& root, const std::filesystem::
   if (file_node == nullptr) return {};
   for (const auto& child : scene->children) {
     if (child.key != "file") {
-      fail(child, "scene." + child.key, "expected either scene.file or an inline scene, got both (the scene file holds "
-                                        "the obstacles)");
+      fail(child, "scene." + child.key,
+           "expected either scene.file or an inline scene, got both (the scene file holds "
+           "the obstacles)");
     }
   }
   const std::string written = readString(*file_node, "scene.file");
   const std::filesystem::path scene_file = resolvePath(*file_node, written, study_file);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(scene_file, ec)) {
-    fail(*file_node, "scene.file", "expected an existing scene file, got " + written + " (no such file: " +
-                                       scene_file.string() + ")");
+    fail(*file_node, "scene.file",
+         "expected an existing scene file, got " + written + " (no such file: " + scene_file.string() + ")");
   }
   (*locations)["scene"] = scene->origin.where();
   (*locations)["scene.file"] = file_node->origin.where();
 
   SourceNode included = parseYamlFile(scene_file, scene_file.string());
   if (!included.isMap()) {
-    fail(included, "scene", "expected a scene file with obstacles:, got " +
-                                (included.isNull() ? std::string("an empty file") : included.describe()));
+    fail(included, "scene",
+         "expected a scene file with obstacles:, got " +
+             (included.isNull() ? std::string("an empty file") : included.describe()));
   }
   if (const SourceNode* nested = included.find("file")) {
     fail(*nested, "scene.file", "expected obstacles in a scene file, got another include (scene files do not nest)");
@@ -65,7 +67,8 @@ Shape readMeshShape(const MapReader& obstacle, const std::filesystem::path& stud
   const SourceNode& file_node = obstacle.require("file", "a mesh file (STL, OBJ or PLY)");
   const std::string written = readString(file_node, obstacle.childKey("file"));
   double scale = 1.0;
-  if (const SourceNode* s = obstacle.find("scale")) scale = readNumber(*s, obstacle.childKey("scale"), Bounds::above(0.0));
+  if (const SourceNode* s = obstacle.find("scale"))
+    scale = readNumber(*s, obstacle.childKey("scale"), Bounds::above(0.0));
   const std::filesystem::path file = resolvePath(file_node, written, study_file);
   std::shared_ptr<const TriangleMesh>& mesh = (*cache)[{file.string(), scale}];
   if (!mesh) {
@@ -90,7 +93,8 @@ Shape readShape(const MapReader& obstacle, const std::string& shape, const std::
   }
   if (shape == "sphere") return Shape::sphere(positive("radius", "a radius > 0 (mm)"));
   if (shape == "cylinder") {
-    return Shape::cylinder(positive("radius", "a radius > 0 (mm)"), positive("length", "a length > 0 (mm, along local z)"));
+    return Shape::cylinder(positive("radius", "a radius > 0 (mm)"),
+                           positive("length", "a length > 0 (mm, along local z)"));
   }
   if (shape == "capsule") {
     return Shape::capsule(positive("radius", "a radius > 0 (mm)"),
@@ -114,10 +118,12 @@ Eigen::Isometry3d readPose(const SourceNode* node, const std::string& key) {
 }  // namespace
 
 void readScene(const SourceNode& scene_node, bool from_file, const std::filesystem::path& study_file, Study* study) {
-  const MapReader scene(scene_node, "scene",
-                        from_file ? std::vector<std::string>{"obstacles", "description"} : std::vector<std::string>{"file", "obstacles"});
+  const MapReader scene(
+      scene_node, "scene",
+      from_file ? std::vector<std::string>{"obstacles", "description"} : std::vector<std::string>{"file", "obstacles"});
   const SourceNode& list = scene.require("obstacles", "a list of obstacles");
-  if (!list.isSequence() && !list.isNull()) fail(list, "scene.obstacles", "expected a list of obstacles, got " + list.describe());
+  if (!list.isSequence() && !list.isNull())
+    fail(list, "scene.obstacles", "expected a list of obstacles, got " + list.describe());
 
   MeshCache cache;
   std::map<std::string, std::string> name_key;  // name -> dotted key of the obstacle that has it
@@ -144,8 +150,8 @@ void readScene(const SourceNode& scene_node, bool from_file, const std::filesyst
     const SourceNode& name_at = name_node != nullptr ? *name_node : list.children[i];
     if (const auto it = name_key.find(out.name); it != name_key.end()) {
       fail(name_at, name_node != nullptr ? obstacle.childKey("name") : key,
-           "expected a unique obstacle name, got \"" + out.name + "\", already the name of " + it->second +
-               " (at " + study->locations[it->second] + ")");
+           "expected a unique obstacle name, got \"" + out.name + "\", already the name of " + it->second + " (at " +
+               study->locations[it->second] + ")");
     }
     name_key[out.name] = key;
     study->locations[key] = list.children[i].origin.where();

@@ -37,10 +37,14 @@ void SourceNode::erase(const std::string& child_key) {
 
 std::string SourceNode::describe() const {
   switch (kind) {
-    case Kind::kNull: return "nothing";
-    case Kind::kScalar: return quoted ? "\"" + scalar + "\"" : (scalar.empty() ? "nothing" : scalar);
-    case Kind::kSequence: return children.empty() ? "an empty list" : "a list of " + std::to_string(children.size());
-    case Kind::kMap: return children.empty() ? "an empty map" : "a map";
+    case Kind::kNull:
+      return "nothing";
+    case Kind::kScalar:
+      return quoted ? "\"" + scalar + "\"" : (scalar.empty() ? "nothing" : scalar);
+    case Kind::kSequence:
+      return children.empty() ? "an empty list" : "a list of " + std::to_string(children.size());
+    case Kind::kMap:
+      return children.empty() ? "an empty map" : "a map";
   }
   return "nothing";
 }
@@ -53,7 +57,8 @@ int lineOf(const YAML::Node& node, int fallback) {
   return line >= 0 ? line + 1 : fallback;
 }
 
-SourceNode convert(const YAML::Node& node, const std::string& source, bool with_lines, int line, const std::string& path) {
+SourceNode convert(const YAML::Node& node, const std::string& source, bool with_lines, int line,
+                   const std::string& path) {
   SourceNode out;
   out.origin = Origin{source, with_lines ? line : 0};
   switch (node.Type()) {
@@ -83,8 +88,10 @@ SourceNode convert(const YAML::Node& node, const std::string& source, bool with_
         const std::string key = entry.first.Scalar();
         const std::string key_path = path.empty() ? key : path + "." + key;
         if (const SourceNode* first = out.find(key)) {
-          const std::string first_at = first->origin.line > 0 ? " (first at line " + std::to_string(first->origin.line) + ")" : "";
-          throw InputError(source, with_lines ? key_line : 0, key_path, "expected each key once, got it again" + first_at);
+          const std::string first_at =
+              first->origin.line > 0 ? " (first at line " + std::to_string(first->origin.line) + ")" : "";
+          throw InputError(source, with_lines ? key_line : 0, key_path,
+                           "expected each key once, got it again" + first_at);
         }
         SourceNode child = convert(entry.second, source, with_lines, key_line, key_path);
         child.origin.line = with_lines ? key_line : 0;  // an entry is where its key is written
@@ -114,7 +121,8 @@ SourceNode parseYaml(const std::string& text, const std::string& source, bool wi
 
 SourceNode parseYamlFile(const std::filesystem::path& file, const std::string& source) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) throw InputError(source, 0, "", "expected an existing file, got no such file");
+  if (!std::filesystem::exists(file, ec))
+    throw InputError(source, 0, "", "expected an existing file, got no such file");
   if (std::filesystem::is_directory(file, ec)) throw InputError(source, 0, "", "expected a file, got a directory");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(source, 0, "", "expected a readable file, got one that cannot be opened");

@@ -24,11 +24,11 @@ struct SourceNode {
   enum class Kind { kNull, kScalar, kSequence, kMap };
 
   Kind kind = Kind::kNull;
-  std::string key;            // this node's key in its parent map; empty otherwise
-  std::string scalar;         // kScalar only, as written
-  bool quoted = false;        // kScalar written in quotes (a string, never a number)
+  std::string key;                   // this node's key in its parent map; empty otherwise
+  std::string scalar;                // kScalar only, as written
+  bool quoted = false;               // kScalar written in quotes (a string, never a number)
   std::vector<SourceNode> children;  // map entries in written order, or sequence items
-  Origin origin;              // for a map entry: the line of its key
+  Origin origin;                     // for a map entry: the line of its key
 
   bool isMap() const { return kind == Kind::kMap; }
   bool isSequence() const { return kind == Kind::kSequence; }

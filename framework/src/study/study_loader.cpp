@@ -17,8 +17,8 @@ using study_detail::SourceNode;
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"study",  "description", "scene",      "manikin",
-                                           "task",   "stack",       "parameters", "output"};
+const std::vector<std::string> kTopKeys = {"study", "description", "scene",      "manikin",
+                                           "task",  "stack",       "parameters", "output"};
 constexpr double kIntMax = std::numeric_limits<int>::max();
 
 // The built-in model's stature range (buildDefaultManikin's).
@@ -48,17 +48,19 @@ void readManikin(const SourceNode& node, const std::filesystem::path& study_file
       out->model_file = study_detail::resolvePath(*model, out->model, study_file);
       std::error_code ec;
       if (!std::filesystem::is_regular_file(out->model_file, ec)) {
-        fail(*model, "manikin.model", "expected default or an existing manikin file, got " + out->model +
-                                          " (no such file: " + out->model_file.string() + ")");
+        fail(*model, "manikin.model",
+             "expected default or an existing manikin file, got " + out->model +
+                 " (no such file: " + out->model_file.string() + ")");
       }
     }
   }
   if (const SourceNode* stature = m.find("stature")) {
     if (!out->model_file.empty()) {
-      fail(*stature, "manikin.stature", "expected no stature with a manikin file (it scales the built-in model only), got " +
-                                            stature->describe());
+      fail(*stature, "manikin.stature",
+           "expected no stature with a manikin file (it scales the built-in model only), got " + stature->describe());
     }
-    out->stature_mm = study_detail::readNumber(*stature, "manikin.stature", Bounds::closed(kMinStatureMm, kMaxStatureMm));
+    out->stature_mm =
+        study_detail::readNumber(*stature, "manikin.stature", Bounds::closed(kMinStatureMm, kMaxStatureMm));
   }
   if (const SourceNode* p = m.find("position")) out->position_mm = study_detail::readVector2(*p, "manikin.position");
   if (const SourceNode* yaw = m.find("yaw")) out->yaw_deg = study_detail::readNumber(*yaw, "manikin.yaw");
@@ -79,8 +81,10 @@ void readManikin(const SourceNode& node, const std::filesystem::path& study_file
 }
 
 void readTask(const MapReader& top, TaskSpec* out) {
-  const MapReader t(top.require("task", "a map with at least goal: [x, y, z]"), "task", {"hand", "goal", "start", "gap"});
-  if (const SourceNode* hand = t.find("hand")) out->hand = study_detail::readChoice(*hand, "task.hand", {"right", "left", "auto"});
+  const MapReader t(top.require("task", "a map with at least goal: [x, y, z]"), "task",
+                    {"hand", "goal", "start", "gap"});
+  if (const SourceNode* hand = t.find("hand"))
+    out->hand = study_detail::readChoice(*hand, "task.hand", {"right", "left", "auto"});
   out->goal_mm = study_detail::readVector3(t.require("goal", "the goal point p_G [x, y, z] (mm)"), "task.goal");
   if (const SourceNode* start = t.find("start")) out->start_mm = study_detail::readVector3(*start, "task.start");
   if (const SourceNode* gap_node = t.find("gap")) {
@@ -132,9 +136,10 @@ void readStack(const SourceNode& node, StackSpec* out) {
 }
 
 void readParameters(const SourceNode& node, StudyParameters* out) {
-  const MapReader p(node, "parameters",
-                    {"theta_min", "theta_max", "theta_step", "n1", "n2", "sigma", "sphere_diameter", "preferred_clearance",
-                     "waypoint_spacing", "insertion_steps", "repulsive", "seed", "threads", "top_n"});
+  const MapReader p(
+      node, "parameters",
+      {"theta_min", "theta_max", "theta_step", "n1", "n2", "sigma", "sphere_diameter", "preferred_clearance",
+       "waypoint_spacing", "insertion_steps", "repulsive", "seed", "threads", "top_n"});
   auto number = [&](const char* key, double* value, const Bounds& bounds) {
     if (const SourceNode* n = p.find(key)) *value = study_detail::readNumber(*n, p.childKey(key), bounds);
   };
@@ -147,10 +152,10 @@ void readParameters(const SourceNode& node, StudyParameters* out) {
     const bool max_written = p.find("theta_max") != nullptr;
     const SourceNode& at = max_written ? *p.find("theta_max") : *p.find("theta_min");
     fail(at, p.childKey(max_written ? "theta_max" : "theta_min"),
-         max_written ? "expected theta_max >= theta_min (" + study_detail::formatNumber(out->theta_min_deg) + "), got " +
-                           at.scalar
-                     : "expected theta_min <= theta_max (" + study_detail::formatNumber(out->theta_max_deg) + "), got " +
-                           at.scalar);
+         max_written ? "expected theta_max >= theta_min (" + study_detail::formatNumber(out->theta_min_deg) +
+                           "), got " + at.scalar
+                     : "expected theta_min <= theta_max (" + study_detail::formatNumber(out->theta_max_deg) +
+                           "), got " + at.scalar);
   }
   number("theta_step", &out->theta_step_deg, Bounds::above(0.0));
   integer("n1", &out->n1, Bounds::atLeast(1));
@@ -162,7 +167,8 @@ void readParameters(const SourceNode& node, StudyParameters* out) {
   integer("insertion_steps", &out->insertion_steps, Bounds::atLeast(1));
   if (const SourceNode* repulsive = p.find("repulsive")) {
     const MapReader r(*repulsive, "parameters.repulsive", {"eta", "d_star"});
-    if (const SourceNode* eta = r.find("eta")) out->eta = study_detail::readNumber(*eta, r.childKey("eta"), Bounds::atLeast(0.0));
+    if (const SourceNode* eta = r.find("eta"))
+      out->eta = study_detail::readNumber(*eta, r.childKey("eta"), Bounds::atLeast(0.0));
     if (const SourceNode* d = r.find("d_star")) {
       out->d_star_mm = study_detail::readNumber(*d, r.childKey("d_star"), Bounds::above(0.0));
     }
@@ -190,8 +196,9 @@ Study loadStudy(const std::filesystem::path& file, const std::vector<std::string
   study.file = file;
   SourceNode root = study_detail::parseYamlFile(file, file.string());
   if (!root.isMap()) {
-    fail(root, "", "expected a study (a map with keys study, scene, task, ...), got " +
-                       (root.isNull() ? std::string("an empty file") : root.describe()));
+    fail(root, "",
+         "expected a study (a map with keys study, scene, task, ...), got " +
+             (root.isNull() ? std::string("an empty file") : root.describe()));
   }
 
   // A --set of the scene include itself comes first, the others once the included scene is in the tree.
@@ -220,8 +227,8 @@ Study loadStudy(const std::filesystem::path& file, const std::vector<std::string
   }
   if (const SourceNode* d = top.find("description")) study.description = study_detail::readString(*d, "description");
 
-  study_detail::readScene(top.require("scene", "obstacles: [...] or {file: SCENE.yaml}"), !study.scene_file.empty(), file,
-                          &study);
+  study_detail::readScene(top.require("scene", "obstacles: [...] or {file: SCENE.yaml}"), !study.scene_file.empty(),
+                          file, &study);
   if (const SourceNode* m = top.find("manikin")) readManikin(*m, file, &study.manikin);
   readTask(top, &study.task);
   if (const SourceNode* s = top.find("stack")) readStack(*s, &study.stack);

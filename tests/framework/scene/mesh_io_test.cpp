@@ -22,8 +22,9 @@ double signedVolume(const TriangleMesh& mesh) {
   return six_v / 6.0;
 }
 
-Aabb vertexBounds(const TriangleMesh& mesh) { return shapeBounds(Shape::triangleMesh(
-    std::make_shared<TriangleMesh>(mesh)), Eigen::Isometry3d::Identity()); }
+Aabb vertexBounds(const TriangleMesh& mesh) {
+  return shapeBounds(Shape::triangleMesh(std::make_shared<TriangleMesh>(mesh)), Eigen::Isometry3d::Identity());
+}
 
 void expectCube(const TriangleMesh& mesh, double half_edge_mm) {
   EXPECT_EQ(mesh.triangles.size(), 12u);
@@ -72,11 +73,17 @@ void expectLoadError(const std::filesystem::path& file, const std::string& reaso
 
 TEST(MeshIo, RejectsMissingFile) { expectLoadError(kMeshes / "no_such_mesh.stl", "no such file"); }
 TEST(MeshIo, RejectsEmptyFile) { expectLoadError(kMeshes / "empty.stl", "empty file"); }
-TEST(MeshIo, RejectsTruncatedBinaryStl) { expectLoadError(kMeshes / "corrupt.stl", "expected a valid STL mesh, got a corrupt file"); }
+TEST(MeshIo, RejectsTruncatedBinaryStl) {
+  expectLoadError(kMeshes / "corrupt.stl", "expected a valid STL mesh, got a corrupt file");
+}
 // assimp reads a truncated ASCII PLY without complaint, into degenerate triangles only.
 TEST(MeshIo, RejectsTruncatedPly) { expectLoadError(kMeshes / "corrupt.ply", "non-degenerate"); }
-TEST(MeshIo, RejectsVertexIndexOutOfRange) { expectLoadError(kMeshes / "bad_index.ply", "expected vertex indices below 3, got 7"); }
-TEST(MeshIo, RejectsMeshWithoutTriangles) { expectLoadError(kMeshes / "no_triangles.stl", "at least one (non-degenerate) triangle, got none"); }
+TEST(MeshIo, RejectsVertexIndexOutOfRange) {
+  expectLoadError(kMeshes / "bad_index.ply", "expected vertex indices below 3, got 7");
+}
+TEST(MeshIo, RejectsMeshWithoutTriangles) {
+  expectLoadError(kMeshes / "no_triangles.stl", "at least one (non-degenerate) triangle, got none");
+}
 TEST(MeshIo, RejectsGarbageObj) { expectLoadError(kMeshes / "garbage.obj", "garbage.obj"); }
 TEST(MeshIo, RejectsDirectory) { expectLoadError(kMeshes, "directory"); }
 TEST(MeshIo, RejectsNonPositiveScale) { expectLoadError(kMeshes / "cube_ascii.stl", "scale > 0", 0.0); }

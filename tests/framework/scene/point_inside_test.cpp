@@ -24,9 +24,9 @@ TEST(PointInside, Box) {
   const Eigen::Isometry3d X = pose(Eigen::Vector3d::UnitZ(), M_PI / 4, Eigen::Vector3d(100, 0, 0));
   const Shape box = Shape::box(Eigen::Vector3d(20, 20, 10));
   EXPECT_TRUE(pointInsideShape(box, X, Eigen::Vector3d(100, 0, 0)));
-  EXPECT_TRUE(pointInsideShape(box, X, Eigen::Vector3d(100 + 14.0, 0, 4.9)));   // along the diagonal, half 14.14
+  EXPECT_TRUE(pointInsideShape(box, X, Eigen::Vector3d(100 + 14.0, 0, 4.9)));  // along the diagonal, half 14.14
   EXPECT_FALSE(pointInsideShape(box, X, Eigen::Vector3d(100 + 14.3, 0, 0)));
-  EXPECT_FALSE(pointInsideShape(box, X, Eigen::Vector3d(100 + 8, 8, 0)));       // inside the unrotated box only
+  EXPECT_FALSE(pointInsideShape(box, X, Eigen::Vector3d(100 + 8, 8, 0)));  // inside the unrotated box only
   EXPECT_FALSE(pointInsideShape(box, X, Eigen::Vector3d(100, 0, 5.1)));
 }
 
@@ -37,12 +37,12 @@ TEST(PointInside, SphereCylinderCapsule) {
 
   const Shape cylinder = Shape::cylinder(20, 600);
   EXPECT_TRUE(pointInsideShape(cylinder, X, Eigen::Vector3d(899, 0, 969)));
-  EXPECT_FALSE(pointInsideShape(cylinder, X, Eigen::Vector3d(901, 0, 950)));    // past the flat end
+  EXPECT_FALSE(pointInsideShape(cylinder, X, Eigen::Vector3d(901, 0, 950)));  // past the flat end
   EXPECT_FALSE(pointInsideShape(cylinder, X, Eigen::Vector3d(600, 14.2, 964.2)));
 
   const Shape capsule = Shape::capsule(20, 600);
-  EXPECT_TRUE(pointInsideShape(capsule, X, Eigen::Vector3d(919, 0, 950)));      // in the end sphere
-  EXPECT_FALSE(pointInsideShape(capsule, X, Eigen::Vector3d(915, 0, 965)));     // beside it, outside
+  EXPECT_TRUE(pointInsideShape(capsule, X, Eigen::Vector3d(919, 0, 950)));   // in the end sphere
+  EXPECT_FALSE(pointInsideShape(capsule, X, Eigen::Vector3d(915, 0, 965)));  // beside it, outside
   EXPECT_FALSE(pointInsideShape(capsule, X, Eigen::Vector3d(921, 0, 950)));
 }
 

@@ -40,7 +40,8 @@ void expectSameStudy(const Study& a, const Study& b) {
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.description, b.description);
   ASSERT_EQ(a.scene.obstacles.size(), b.scene.obstacles.size());
-  for (std::size_t i = 0; i < a.scene.obstacles.size(); ++i) expectSameShape(a.scene.obstacles[i], b.scene.obstacles[i]);
+  for (std::size_t i = 0; i < a.scene.obstacles.size(); ++i)
+    expectSameShape(a.scene.obstacles[i], b.scene.obstacles[i]);
   for (const auto& [name, source] : a.mesh_sources) {
     EXPECT_EQ(sameFile(source.file), sameFile(b.mesh_sources.at(name).file));
     EXPECT_EQ(source.scale, b.mesh_sources.at(name).scale);
@@ -118,8 +119,9 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, RoundTrip,
                          [](const auto& info) { return info.param.substr(0, info.param.find('.')); });
 
 TEST(EffectiveStudy, RoundTripWithOverridesAndOddStrings) {
-  const Study original = loadStudy(kStudies / "full.yaml", {"description=\"yes: a colon, # and a hash\"", "study=\"123\"",
-                                                            "stack.planner.options.label=\"~\"", "manikin.yaw=-0.1"});
+  const Study original =
+      loadStudy(kStudies / "full.yaml", {"description=\"yes: a colon, # and a hash\"", "study=\"123\"",
+                                         "stack.planner.options.label=\"~\"", "manikin.yaw=-0.1"});
   std::string text;
   const Study back = roundTrip(original, &text);
   expectSameStudy(original, back);
@@ -129,12 +131,33 @@ TEST(EffectiveStudy, RoundTripWithOverridesAndOddStrings) {
 
 TEST(EffectiveStudy, FillsEveryDefaultInContractUnits) {
   const std::string text = effectiveStudyYaml(loadStudy(kStudies / "minimal.yaml"));
-  for (const char* expected :
-       {"model: default", "stature: 1755", "position: [0, 0]", "yaw: 0", "posture: standing", "foot_lock: right",
-        "hand: right", "plugin: fcl", "plugin: ceres", "plugin: ompl", "theta_min: -90", "theta_max: 90", "theta_step: 5",
-        "n1: 10", "n2: 100", "sigma: 10", "sphere_diameter: 10", "preferred_clearance: 15", "waypoint_spacing: 10",
-        "insertion_steps: 20", "repulsive: {eta: 1, d_star: 20}", "seed: 1", "threads: 0", "top_n: 3",
-        "name: \"obstacle_0\"", "size: [100, 100, 100]", "rpy: [0, 0, 0]"}) {
+  for (const char* expected : {"model: default",
+                               "stature: 1755",
+                               "position: [0, 0]",
+                               "yaw: 0",
+                               "posture: standing",
+                               "foot_lock: right",
+                               "hand: right",
+                               "plugin: fcl",
+                               "plugin: ceres",
+                               "plugin: ompl",
+                               "theta_min: -90",
+                               "theta_max: 90",
+                               "theta_step: 5",
+                               "n1: 10",
+                               "n2: 100",
+                               "sigma: 10",
+                               "sphere_diameter: 10",
+                               "preferred_clearance: 15",
+                               "waypoint_spacing: 10",
+                               "insertion_steps: 20",
+                               "repulsive: {eta: 1, d_star: 20}",
+                               "seed: 1",
+                               "threads: 0",
+                               "top_n: 3",
+                               "name: \"obstacle_0\"",
+                               "size: [100, 100, 100]",
+                               "rpy: [0, 0, 0]"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in:\n" << text;
   }
   EXPECT_EQ(text.find("output:"), std::string::npos) << "no output folder unless one was given";

@@ -18,7 +18,9 @@ TEST(FileErrors, MissingStudyFile) {
   expectError(loadError(file), file.string(), 0, "", "expected an existing file, got no such file");
 }
 
-TEST(FileErrors, StudyFileIsADirectory) { expectError(loadError(kStudies), kStudies.string(), 0, "", "got a directory"); }
+TEST(FileErrors, StudyFileIsADirectory) {
+  expectError(loadError(kStudies), kStudies.string(), 0, "", "got a directory");
+}
 
 TEST(FileErrors, EmptyStudyFile) {
   const auto file = test::writeStudy("empty", "");

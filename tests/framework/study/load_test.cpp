@@ -63,7 +63,8 @@ TEST(LoadStudy, ReadsEveryKey) {
   EXPECT_TRUE(s.manikin.position_mm.isApprox(Eigen::Vector2d(100, -50)));
   EXPECT_EQ(s.manikin.yaw_deg, 15.0);
   EXPECT_EQ(s.manikin.posture, "standing");
-  EXPECT_EQ(s.manikin.joints_deg, (std::map<std::string, double>{{"JointRightElbow", 30}, {"JointLeftShoulderFlexion", -10}}));
+  EXPECT_EQ(s.manikin.joints_deg,
+            (std::map<std::string, double>{{"JointRightElbow", 30}, {"JointLeftShoulderFlexion", -10}}));
   EXPECT_EQ(s.manikin.foot_lock, "both");
 
   EXPECT_EQ(s.task.hand, "left");
@@ -102,7 +103,8 @@ TEST(LoadStudy, ReadsEveryKey) {
   EXPECT_EQ(p.top_n, 2);
 
   ASSERT_TRUE(s.output_dir.has_value());
-  EXPECT_EQ(*s.output_dir, std::filesystem::path("out/full_study")) << "relative to the current folder, kept as written";
+  EXPECT_EQ(*s.output_dir, std::filesystem::path("out/full_study"))
+      << "relative to the current folder, kept as written";
 }
 
 TEST(LoadStudy, Defaults) {
@@ -150,8 +152,9 @@ TEST(LoadStudy, Defaults) {
 }
 
 TEST(LoadStudy, EmptyObstacleListAndNullSections) {
-  const auto file = test::writeStudy("null_sections", "study: t\nscene:\n  obstacles: []\nmanikin:\nstack:\nparameters:\n"
-                                                      "task:\n  goal: [1, 2, 3]\n");
+  const auto file = test::writeStudy("null_sections",
+                                     "study: t\nscene:\n  obstacles: []\nmanikin:\nstack:\nparameters:\n"
+                                     "task:\n  goal: [1, 2, 3]\n");
   const Study s = loadStudy(file);
   EXPECT_TRUE(s.scene.obstacles.empty());
   EXPECT_EQ(s.parameters.n1, 10);
@@ -202,11 +205,13 @@ TEST(LoadStudy, ManikinFileRelativeToTheStudyFile) {
 
 TEST(LoadStudy, AbsoluteMeshPath) {
   const auto mesh = kData / "meshes/cube.ply";
-  const auto file = test::writeStudy("absolute_mesh", "study: t\nscene:\n  obstacles:\n    - {shape: mesh, file: \"" +
-                                                           mesh.string() + "\", scale: 0.5}\ntask:\n  goal: [1, 2, 3]\n");
+  const auto file =
+      test::writeStudy("absolute_mesh", "study: t\nscene:\n  obstacles:\n    - {shape: mesh, file: \"" + mesh.string() +
+                                            "\", scale: 0.5}\ntask:\n  goal: [1, 2, 3]\n");
   const Study s = loadStudy(file);
   EXPECT_EQ(s.mesh_sources.at("obstacle_0").file, mesh);
-  EXPECT_TRUE(shapeBounds(s.scene.obstacles[0].shape, Eigen::Isometry3d::Identity()).max_mm.isApprox(Eigen::Vector3d::Constant(5)));
+  EXPECT_TRUE(shapeBounds(s.scene.obstacles[0].shape, Eigen::Isometry3d::Identity())
+                  .max_mm.isApprox(Eigen::Vector3d::Constant(5)));
 }
 
 }  // namespace

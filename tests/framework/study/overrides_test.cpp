@@ -16,7 +16,8 @@ const std::filesystem::path kMinimal = kStudies / "minimal.yaml";
 const std::filesystem::path kFull = kStudies / "full.yaml";
 
 TEST(Overrides, ScalarParameters) {
-  const Study s = loadStudy(kFull, {"parameters.threads=3", "parameters.theta_step=10", "parameters.repulsive.d_star=5"});
+  const Study s =
+      loadStudy(kFull, {"parameters.threads=3", "parameters.theta_step=10", "parameters.repulsive.d_star=5"});
   EXPECT_EQ(s.parameters.threads, 3);
   EXPECT_EQ(s.parameters.theta_step_deg, 10.0);
   EXPECT_EQ(s.parameters.d_star_mm, 5.0);
@@ -25,7 +26,8 @@ TEST(Overrides, ScalarParameters) {
 }
 
 TEST(Overrides, CreatesMissingMaps) {
-  const Study s = loadStudy(kMinimal, {"stack.collision.plugin=ode", "parameters.threads=1", "manikin.joints.JointRightElbow=45"});
+  const Study s =
+      loadStudy(kMinimal, {"stack.collision.plugin=ode", "parameters.threads=1", "manikin.joints.JointRightElbow=45"});
   EXPECT_EQ(s.stack.collision.plugin, "ode");
   EXPECT_EQ(s.stack.collision.where, "--set stack.collision.plugin");
   EXPECT_EQ(s.stack.ik.plugin, "ceres");
@@ -81,7 +83,8 @@ TEST(Overrides, SceneFileRelativeToTheStudyFile) {
   ASSERT_EQ(s.scene.obstacles.size(), 1u);
   EXPECT_EQ(s.scene.obstacles[0].name, "small_box");
   // And a whole scene include replacing an inline scene, with an obstacle override applied after it.
-  const Study t = loadStudy(kMinimal, {"scene.obstacles.0.size=[20, 20, 20]", "scene={file: ../scenes/small_box.yaml}"});
+  const Study t =
+      loadStudy(kMinimal, {"scene.obstacles.0.size=[20, 20, 20]", "scene={file: ../scenes/small_box.yaml}"});
   EXPECT_TRUE(t.scene.obstacles[0].shape.size_mm.isApprox(Eigen::Vector3d(20, 20, 20)));
   EXPECT_EQ(t.scene.obstacles[0].name, "small_box");
 }
@@ -107,16 +110,18 @@ TEST(OverrideErrors, TypeAndRange) {
               "parameters.theta_step", "expected a number, got abc");
   expectError(loadError(kMinimal, {"task.goal=[1,2]"}), "--set task.goal", 0, "task.goal",
               "expected a point [x, y, z], got a list of 2");
-  expectError(loadError(kMinimal, {"task.hand=both"}), "--set task.hand", 0, "task.hand", "expected one of right, left, auto");
-  expectError(loadError(kMinimal, {"stack.planner.options.time_limit=[1]"}), "--set stack.planner.options.time_limit", 0,
-              "stack.planner.options.time_limit", "expected a scalar");
+  expectError(loadError(kMinimal, {"task.hand=both"}), "--set task.hand", 0, "task.hand",
+              "expected one of right, left, auto");
+  expectError(loadError(kMinimal, {"stack.planner.options.time_limit=[1]"}), "--set stack.planner.options.time_limit",
+              0, "stack.planner.options.time_limit", "expected a scalar");
   // A value inside a map given by --set names that --set.
   expectError(loadError(kMinimal, {"parameters={theta_min: 50, theta_max: 40}"}), "--set parameters", 0,
               "parameters.theta_max", "expected theta_max >= theta_min (50), got 40");
 }
 
 TEST(OverrideErrors, MalformedArguments) {
-  expectError(loadError(kMinimal, {"parameters.threads"}), "--set", 0, "", "expected KEY=VALUE, got \"parameters.threads\"");
+  expectError(loadError(kMinimal, {"parameters.threads"}), "--set", 0, "",
+              "expected KEY=VALUE, got \"parameters.threads\"");
   expectError(loadError(kMinimal, {"parameters..threads=1"}), "--set parameters..threads", 0, "parameters..threads",
               "got an empty part");
   expectError(loadError(kMinimal, {"=1"}), "--set", 0, "", "expected KEY=VALUE, got \"=1\"");
@@ -124,16 +129,18 @@ TEST(OverrideErrors, MalformedArguments) {
 }
 
 TEST(OverrideErrors, PathsThroughScalarsAndLists) {
-  expectError(loadError(kMinimal, {"study.x=1"}), "--set study.x", 0, "study", "expected a map or list to set x in, got minimal");
+  expectError(loadError(kMinimal, {"study.x=1"}), "--set study.x", 0, "study",
+              "expected a map or list to set x in, got minimal");
   expectError(loadError(kMinimal, {"task.goal.x=1"}), "--set task.goal.x", 0, "task.goal.x",
               "expected a list index in [0, 3], got x");
-  expectError(loadError(kMinimal, {"scene.obstacles.5.radius=1"}), "--set scene.obstacles.5.radius", 0, "scene.obstacles.5",
-              "expected a list index in [0, 1], got 5");
+  expectError(loadError(kMinimal, {"scene.obstacles.5.radius=1"}), "--set scene.obstacles.5.radius", 0,
+              "scene.obstacles.5", "expected a list index in [0, 1], got 5");
 }
 
 TEST(OverrideErrors, FileErrorsKeepTheirLines) {
   // An override elsewhere does not change where a file's own error is reported.
-  const auto file = test::writeStudy("override_keeps_lines", "study: t\nscene:\n  obstacles: []\ntask:\n  goal: [1, 2]\n");
+  const auto file =
+      test::writeStudy("override_keeps_lines", "study: t\nscene:\n  obstacles: []\ntask:\n  goal: [1, 2]\n");
   expectError(loadError(file, {"parameters.threads=2"}), file.string(), 5, "task.goal", "expected a point [x, y, z]");
 }
 
