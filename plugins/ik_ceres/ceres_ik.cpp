@@ -25,8 +25,9 @@ ceres::Solver::Options makeSolverOptions(const CeresIkOptions& o) {
   s.parameter_tolerance = o.parameter_tolerance;
   s.max_num_iterations = o.max_iterations;
   s.update_state_every_iteration = true;  // StageStop measures the current iterate
-  s.initial_trust_region_radius = o.initial_trust_region_radius;
-  s.max_trust_region_radius = std::max(1.0e16, o.initial_trust_region_radius);
+  s.initial_trust_region_radius = o.cold_trust_region_radius;
+  // Beyond this LM's damping no longer regularises a rank-deficient step.
+  s.max_trust_region_radius = std::max({1.0e12, o.warm_trust_region_radius, o.cold_trust_region_radius});
   std::string why;
   if (!s.IsValid(&why)) throw OptionsError("", "", "ceres IK: invalid solver options: " + why);
   return s;
@@ -95,10 +96,12 @@ void CeresIk::rebuild(IkLayout layout) {
   }
 }
 
-ceres::Solver::Summary CeresIk::runStage(const IkProblem& problem, const IkWeights& weights, int iterations) {
+ceres::Solver::Summary CeresIk::runStage(const IkProblem& problem, const IkWeights& weights, int iterations,
+                                         double radius) {
   cost_->setProblem(&problem, &q_warm_, weights);
   stop_.problem = &problem;
   solver_options_.max_num_iterations = iterations;
+  solver_options_.initial_trust_region_radius = radius;
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options_, problem_.get(), &summary);
   return summary;
@@ -136,6 +139,38 @@ void CeresIk::unpin() {
   pinned_manifold_.reset();
 }
 
+bool CeresIk::runStageAndMeasure(const IkProblem& problem, const IkWeights& weights, int cap, double radius,
+                                 double relative_tolerance, Run& run) {
+  stop_.relative_tolerance = relative_tolerance;
+  const ceres::Solver::Summary summary = runStage(problem, weights, std::min(cap, run.budget), radius);
+  unpin();
+  const int used = iterationsOf(summary);
+  run.iterations += used;
+  run.budget -= std::max(1, used);
+  run.last = summary.termination_type;
+  ++run.stages;
+  if (!summary.IsSolutionUsable()) {
+    run.failed = true;
+    run.message = "ceres stage " + std::to_string(run.stages) + " failed: " + summary.message;
+    return false;
+  }
+  run.objective = summary.final_cost;
+  run.message = "ceres stage " + std::to_string(run.stages) + ": " + summary.message;
+  measure(problem);
+  return true;
+}
+
+void CeresIk::runFinalStages(const IkProblem& problem, const IkWeights& weights, int cap, Run& run) {
+  const int stop_at = run.budget - cap;
+  for (int round = 0; round < 3 && run.budget > stop_at && !errors_.all_met; ++round) {
+    if (round > 0 && !pinBlockingBounds()) break;
+    if (!runStageAndMeasure(problem, weights, run.budget - stop_at, options_.cold_trust_region_radius,
+                            std::numeric_limits<double>::infinity(), run)) {
+      return;
+    }
+  }
+}
+
 IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
   IkResult result;
   const ManikinModel& model = *model_;
@@ -171,54 +206,42 @@ IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
   cost_->setProblem(&problem, &q_warm_, full);
 
   // Stage 1, the full objective, always runs (comfort and repulsion matter even
-  // when the warm start meets the targets). The final stage runs only while a
-  // target is missed: once as is, then up to twice with the joints that block
-  // it at their bounds pinned.
-  const int allowed = std::min(problem.max_iterations, options_.max_iterations);
-  int budget = allowed;
-  ceres::TerminationType last = ceres::CONVERGENCE;
-  bool failed = false;
-  int stages_run = 0;
-  const bool final_stages = options_.final_stage_scale < 1.0;
-  for (int stage = 0; stage < 4 && !free.empty() && budget > 0; ++stage) {
-    if (stage > 0 && (errors_.all_met || !final_stages)) break;
-    if (stage > 1 && !pinBlockingBounds()) break;
-    stop_.relative_tolerance =
-        stage == 0 ? options_.soft_relative_tolerance : std::numeric_limits<double>::infinity();
-    const int cap = stage == 0 ? std::min(budget, options_.first_stage_iterations) : budget;
-    const ceres::Solver::Summary summary = runStage(problem, stage == 0 ? full : final_stage, cap);
-    unpin();
-    ++stages_run;
-    const int used = iterationsOf(summary);
-    result.iterations += used;
-    budget -= std::max(1, used);
-    last = summary.termination_type;
-    if (!summary.IsSolutionUsable()) {
-      failed = true;
-      result.message = "ceres stage " + std::to_string(stage + 1) + " failed: " + summary.message;
-      break;
-    }
-    result.objective = summary.final_cost;
-    result.message = "ceres stage " + std::to_string(stage + 1) + ": " + summary.message;
+  // when the warm start meets the targets), with long steps from a warm start
+  // and damped ones from farther. While a target is missed, the final stages
+  // follow from its answer.
+  Run run;
+  run.budget = std::min(problem.max_iterations, options_.max_iterations);
+  if (!free.empty() && run.budget > 0) {
     measure(problem);
+    const bool warm = errors_.position_mm <= options_.warm_start_position_mm &&
+                      errors_.orientation_rad <= options_.warm_start_orientation_rad;
+    runStageAndMeasure(problem, full, options_.first_stage_iterations,
+                       warm ? options_.warm_trust_region_radius : options_.cold_trust_region_radius,
+                       options_.soft_relative_tolerance, run);
+    if (!run.failed && !errors_.all_met && options_.final_stage_scale < 1.0) {
+      runFinalStages(problem, final_stage, run.budget, run);
+    }
   }
   stop_.problem = nullptr;
 
-  if (failed) {
+  result.iterations = run.iterations;
+  result.objective = run.objective;
+  result.message = run.message;
+  if (run.failed) {
     // Numerical failure: q stays the warm start, and the errors are its own.
     forwardKinematics(model, data_, q);
     updateFrames(model, data_);
     measureTargets(data_, problem, errors_);
     result.status = IkStatus::kFailed;
   } else {
-    if (stages_run == 0) {
+    if (run.stages == 0) {
       measure(problem);  // nothing was solved: report the warm start
       result.message = free.empty() ? "no free joint" : "no iteration allowed";
     }
     for (std::size_t k = 0; k < free.size(); ++k) q[free[k]] = x_[k];
     if (errors_.all_met) {
       result.status = IkStatus::kConverged;
-    } else if (last == ceres::NO_CONVERGENCE || budget <= 0) {
+    } else if (run.last == ceres::NO_CONVERGENCE || run.budget <= 0) {
       result.status = IkStatus::kMaxIterations;
     } else {
       result.status = IkStatus::kStalled;

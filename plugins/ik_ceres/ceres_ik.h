@@ -13,6 +13,9 @@
 // joint at a bound is pushed outward; the final stage is then repeated with
 // such joints pinned (an active-set step).
 //
+// The first stage takes long (Gauss-Newton) steps from a warm start, damped
+// ones from a far start, where long steps end among the bounds.
+//
 // Each stage stops as soon as the targets are met and the soft terms have
 // (nearly) stopped improving (CeresIkOptions::soft_relative_tolerance), the
 // second as soon as the targets are met: with heavy target weights, moving
@@ -67,15 +70,35 @@ class CeresIk final : public IkSolver {
     CeresIk& owner_;
   };
 
+  // The bookkeeping of one solve's stages.
+  struct Run {
+    int budget = 0;  // iterations left
+    int iterations = 0;
+    int stages = 0;
+    bool failed = false;
+    ceres::TerminationType last = ceres::CONVERGENCE;
+    double objective = 0.0;
+    std::string message;
+  };
+
   void rebuild(IkLayout layout);
+  // Runs one stage of at most `cap` iterations and measures the targets;
+  // false on a numerical failure.
+  bool runStageAndMeasure(const IkProblem& problem, const IkWeights& weights, int cap, double radius,
+                          double relative_tolerance, Run& run);
+  // The final stage, then up to twice more with blocking bounds pinned, in at
+  // most `cap` iterations together.
+  void runFinalStages(const IkProblem& problem, const IkWeights& weights, int cap, Run& run);
   // Measures the targets at x_ into errors_; true when all are met.
   bool measure(const IkProblem& problem);
   // Holds the joints at a bound that the cost pushes outward (a SubsetManifold);
   // false when there is none. unpin() releases them.
   bool pinBlockingBounds();
   void unpin();
-  // One Levenberg-Marquardt run from x_ with `weights`, at most `iterations`.
-  ceres::Solver::Summary runStage(const IkProblem& problem, const IkWeights& weights, int iterations);
+  // One Levenberg-Marquardt run from x_ with `weights`, at most `iterations`,
+  // from trust region `radius`.
+  ceres::Solver::Summary runStage(const IkProblem& problem, const IkWeights& weights, int iterations,
+                                  double radius);
 
   std::shared_ptr<const ManikinModel> model_;
   CeresIkOptions options_;

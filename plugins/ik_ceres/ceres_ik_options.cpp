@@ -23,15 +23,22 @@ CeresIkOptions CeresIkOptions::fromPluginOptions(const PluginOptions& options) {
   o.final_stage_scale = options.getInRange<double>("final_stage_scale", d.final_stage_scale, 0.0, 1.0);
   o.linear_solver =
       options.getChoice("linear_solver", d.linear_solver, {"dense_normal_cholesky", "dense_qr"});
-  o.initial_trust_region_radius =
-      options.getInRange<double>("initial_trust_region_radius", d.initial_trust_region_radius, 1.0e-6, 1.0e15);
+  o.warm_trust_region_radius =
+      options.getInRange<double>("warm_trust_region_radius", d.warm_trust_region_radius, 1.0e-6, 1.0e15);
+  o.warm_start_position_mm =
+      options.getInRange<double>("warm_start_position_mm", d.warm_start_position_mm, 0.0, kInf);
+  o.warm_start_orientation_rad =
+      options.getInRange<double>("warm_start_orientation_rad", d.warm_start_orientation_rad, 0.0, kInf);
+  o.cold_trust_region_radius =
+      options.getInRange<double>("cold_trust_region_radius", d.cold_trust_region_radius, 1.0e-6, 1.0e15);
   o.function_tolerance = options.getInRange<double>("function_tolerance", d.function_tolerance, 0.0, kInf);
   o.gradient_tolerance = options.getInRange<double>("gradient_tolerance", d.gradient_tolerance, 0.0, kInf);
   o.parameter_tolerance = options.getInRange<double>("parameter_tolerance", d.parameter_tolerance, 0.0, kInf);
   options.rejectUnknown({"max_iterations", "target_weight", "orientation_length_mm", "balance_weight",
                          "obstacle_scale", "distance_floor_mm", "self_collision_slots", "soft_relative_tolerance",
                          "first_stage_iterations", "final_stage_scale", "linear_solver",
-                         "initial_trust_region_radius", "function_tolerance", "gradient_tolerance",
+                         "warm_trust_region_radius", "warm_start_position_mm", "warm_start_orientation_rad",
+                         "cold_trust_region_radius", "function_tolerance", "gradient_tolerance",
                          "parameter_tolerance"});
   return o;
 }

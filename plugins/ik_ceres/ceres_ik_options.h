@@ -48,11 +48,19 @@ struct CeresIkOptions {
   double final_stage_scale = 1.0e-4;
   // "dense_normal_cholesky" or "dense_qr".
   std::string linear_solver = "dense_normal_cholesky";
-  // Levenberg-Marquardt's starting trust region. Large, so that a warm start
-  // takes Gauss-Newton steps at once: a small one damps the motion in the
-  // targets' null space (comfort, repulsion) by the targets' curvature and
-  // costs a dozen iterations to grow.
-  double initial_trust_region_radius = 1.0e4;
+  // Levenberg-Marquardt's starting trust region of the first stage from a
+  // warm start (every target within warm_start_position_mm and
+  // warm_start_orientation_rad). Large, so that it takes Gauss-Newton steps at
+  // once: LM damps a step by 1/radius relative to the Jacobi-scaled curvature,
+  // and the curvature of comfort and repulsion in the targets' null space is
+  // some 1e-9 of the targets' own, so a small radius freezes the soft terms.
+  double warm_trust_region_radius = 1.0e10;
+  double warm_start_position_mm = 20.0;
+  double warm_start_orientation_rad = 0.1;
+  // The starting trust region of the first stage from farther away, and of
+  // the final stages: small, so that a far or bound-hugging start takes
+  // damped, robust steps instead of long ones that end among the bounds.
+  double cold_trust_region_radius = 1.0e4;
   // Ceres convergence tolerances, loose enough for warm starts.
   double function_tolerance = 1.0e-8;
   double gradient_tolerance = 1.0e-10;

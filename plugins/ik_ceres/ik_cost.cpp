@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 namespace narrowgap {
 namespace {
@@ -163,7 +164,12 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals, double
   for (int k = 0; k < n; ++k) {
     if (!std::isfinite(x[k])) return false;
   }
-  update(x);
+  try {
+    update(x);
+  } catch (const std::exception&) {
+    cache_valid_ = false;  // a collision backend failed: Ceres treats it as a failed evaluation
+    return false;
+  }
   std::fill(residuals, residuals + layout_.num_residuals, 0.0);
   double* jac = (jacobians && jacobians[0]) ? jacobians[0] : nullptr;
   RowMajorMap J(jac, jac ? layout_.num_residuals : 0, jac ? n : 0);

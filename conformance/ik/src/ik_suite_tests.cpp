@@ -172,8 +172,8 @@ TEST_P(IkConformance, JointsOutsideFreeJointsKeepTheirBits) {
 // A warm-started trace: the target moves 1 mm per step along a line, each
 // solve starting from the previous solution, as the insertion planner does.
 // The start is first solved and then settled (solved again from its own
-// answer, up to 5 times, until it converges within the trace bound), since a
-// backend may stop a far first solve before comfort is optimal.
+// answer, up to 10 times, until a solve takes no more than the trace's median
+// bound), since a backend may stop a far first solve before comfort is optimal.
 void runTrace(const ManikinModel& model, IkSolver& solver, const Eigen::VectorXd& home, const IkTolerances& tol,
               FrameTarget::Orientation orientation) {
   const std::vector<int> free = stanceFreeJoints(model, Side::kRight);
@@ -186,10 +186,10 @@ void runTrace(const ManikinModel& model, IkSolver& solver, const Eigen::VectorXd
     p.targets[0].orientation = orientation;
     p.targets[0].R_W = data.X_WF[p.targets[0].frame].linear();
   }
-  for (int settle = 0; settle < 5; ++settle) {
+  for (int settle = 0; settle < 10; ++settle) {
     first = solver.solve(p, q);
     ASSERT_TRUE(first.converged()) << first.message;
-    if (first.iterations <= tol.max_trace_iterations) break;
+    if (first.iterations <= tol.max_trace_median_iterations) break;
   }
   const Eigen::Vector3d start = p.targets[0].p_W;
   const Eigen::Vector3d step = Eigen::Vector3d(1.0, 0.4, -0.3).normalized();  // 1 mm

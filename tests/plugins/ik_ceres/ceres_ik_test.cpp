@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "ceres_ik.h"
+#include "narrowgap/conformance/analytic_world.h"
 #include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/ik_test_manikin.h"
 
@@ -182,6 +183,35 @@ TEST(CeresIk, IterationBudgetIsReported) {
   EXPECT_EQ(r.status, IkStatus::kMaxIterations) << ikStatusName(r.status) << " " << r.message;
   EXPECT_LE(r.iterations, 1);
   EXPECT_TRUE(conformance::withinLimits(*setup.model, q));
+}
+
+TEST(CeresIk, SelfCollisionAvoidanceKeepsTheHandOffTheThigh) {
+  const IkSetup setup = smallSetup();
+  const ManikinModel& m = *setup.model;
+  // The fingertip moved 8 mm toward the thigh: the palm then hangs about 6 mm off it.
+  IkProblem p = reach(m, {0.0, 8.0, 0.0});
+  conformance::AnalyticWorld world(std::shared_ptr<const BodyGeometry>(setup.model, &m.body), {});
+  const auto nearest = [&](const Eigen::VectorXd& q) {
+    KinematicsData d(m);
+    forwardKinematics(m, d, q);
+    updateShapes(m, d);
+    world.setBodyPoses(d.X_WS);
+    std::vector<ShapeDistance> pairs;
+    world.selfDistances(std::numeric_limits<double>::infinity(), pairs);
+    double best = std::numeric_limits<double>::infinity();
+    for (const ShapeDistance& sd : pairs) best = std::min(best, sd.distance_mm);
+    return best;
+  };
+  CeresIk solver(setup, {});
+  Eigen::VectorXd q_off = Eigen::VectorXd::Zero(m.dof()), q_on = q_off;
+  ASSERT_TRUE(solver.solve(p, q_off).converged());
+  p.world = &world;
+  p.self_collision_avoidance = true;
+  const IkResult r = solver.solve(p, q_on);
+  EXPECT_TRUE(r.converged()) << r.message;
+  const double off = nearest(q_off), on = nearest(q_on);
+  ASSERT_LT(off, p.repulsive.d_star_mm) << "the test needs a pair within the potential's reach";
+  EXPECT_GT(on, off + 1.0) << "off " << off << " mm, on " << on << " mm";
 }
 
 TEST(CeresIk, CapabilitiesAreAllOn) {
