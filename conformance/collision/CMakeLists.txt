@@ -1,1 +1,23 @@
 # The collision conformance suite: library narrowgap_conformance_collision (alias narrowgap::conformance_collision).
+# A backend's test links it and instantiates the suite with one line (see collision_suite.h).
+if(NOT TARGET GTest::gtest)
+  find_package(GTest QUIET)
+endif()
+if(NOT TARGET GTest::gtest)
+  return()
+endif()
+add_library(narrowgap_conformance_collision STATIC
+  src/collision_reference.cpp
+  src/plugin_loader.cpp
+  src/collision_suite.cpp
+  src/collision_suite_scene.cpp
+  src/suite_cases.cpp)
+add_library(narrowgap::conformance_collision ALIAS narrowgap_conformance_collision)
+target_include_directories(narrowgap_conformance_collision PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(narrowgap_conformance_collision
+  PUBLIC GTest::gtest narrowgap::interfaces
+  PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+narrowgap_project_target(narrowgap_conformance_collision)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

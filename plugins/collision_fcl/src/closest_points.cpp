@@ -1,5 +1,6 @@
 #include "closest_points.h"
 
+#include <Eigen/Geometry>  // cross(); Eigen/Core only declares it
 #include <algorithm>
 #include <cmath>
 #include <limits>

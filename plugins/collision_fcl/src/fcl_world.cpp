@@ -436,18 +436,18 @@ bool FclWorld::boxMesh(int shape, int obstacle, double limit, ShapeDistance* out
       if (!ob.mesh->contains(corner_M)) continue;
       MeshNearest n;
       ob.mesh->nearest(corner_M, corner_M, std::numeric_limits<double>::infinity(), &n);
-      if (n.distance > best) {
+      if (n.distance > best && n.distance > kTouch_mm) {  // corners on the surface are touching, not inside
         best = n.distance;
         out->p_W_shape = corner_W;
         out->p_W_obstacle = ob.X_WO * n.p_surface;
-        out->normal_W = (out->p_W_obstacle - corner_W) / n.distance;
+        out->normal_W = ob.X_WO.linear() * (n.p_surface - corner_M).normalized();
       }
     }
   }
   const Eigen::Isometry3d X_SM = X_SW * ob.X_WO;
   for (const auto& v : ob.mesh->vertices()) {
     const SurfacePoint sp = boxSdf(X_SM * v, m.half_mm);
-    if (-sp.phi > best) {
+    if (-sp.phi > best && -sp.phi > kTouch_mm) {
       best = -sp.phi;
       out->p_W_obstacle = ob.X_WO * v;
       out->p_W_shape = s.X_WS * sp.q;

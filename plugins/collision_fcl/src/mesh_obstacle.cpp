@@ -1,5 +1,6 @@
 #include "mesh_obstacle.h"
 
+#include <Eigen/Geometry>  // cross(); Eigen/Core only declares it
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -221,17 +222,20 @@ Vec3 MeshObstacle::pseudoNormal(int triangle, const Vec3& p) const {
   const auto& t = triangles_[triangle];
   TriangleFeature feature;
   closestPointOnTriangle(p, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &feature);
-  if (!oriented_) return face_normals_[triangle];
-  switch (feature) {
-    case TriangleFeature::kFace: return face_normals_[triangle];
-    case TriangleFeature::kVertexA: return vertex_normals_[t[0]];
-    case TriangleFeature::kVertexB: return vertex_normals_[t[1]];
-    case TriangleFeature::kVertexC: return vertex_normals_[t[2]];
-    case TriangleFeature::kEdgeAB: return edge_normals_[triangle][0];
-    case TriangleFeature::kEdgeBC: return edge_normals_[triangle][1];
-    case TriangleFeature::kEdgeCA: return edge_normals_[triangle][2];
+  Vec3 n = face_normals_[triangle];
+  if (oriented_) {
+    switch (feature) {
+      case TriangleFeature::kFace: break;
+      case TriangleFeature::kVertexA: n = vertex_normals_[t[0]]; break;
+      case TriangleFeature::kVertexB: n = vertex_normals_[t[1]]; break;
+      case TriangleFeature::kVertexC: n = vertex_normals_[t[2]]; break;
+      case TriangleFeature::kEdgeAB: n = edge_normals_[triangle][0]; break;
+      case TriangleFeature::kEdgeBC: n = edge_normals_[triangle][1]; break;
+      case TriangleFeature::kEdgeCA: n = edge_normals_[triangle][2]; break;
+    }
   }
-  return face_normals_[triangle];
+  const double norm = n.norm();
+  return norm > 0.0 ? Vec3(n / norm) : Vec3(Vec3::UnitZ());
 }
 
 bool MeshObstacle::insideNear(const MeshNearest& nearest) const {

@@ -86,7 +86,7 @@ class MeshObstacle {
 
   // Unit outward normal of a triangle (zero for a degenerate one).
   const Vec3& faceNormal(int triangle) const { return face_normals_[triangle]; }
-  // Outward pseudo-normal at the point of `triangle` nearest to p.
+  // Unit outward pseudo-normal at the point of `triangle` nearest to p.
   Vec3 pseudoNormal(int triangle, const Vec3& p) const;
 
   // Mesh vertices, for tests of vertices against a box.

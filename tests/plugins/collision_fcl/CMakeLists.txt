@@ -1,1 +1,11 @@
-# Tests of this backend.
+# Tests of this backend: the collision conformance suite and FCL-specific cases,
+# all through the real plugin library.
+narrowgap_add_test(collision_fcl_test
+  SOURCES
+    fcl_conformance_test.cpp
+    fcl_backend_test.cpp
+  LIBRARIES narrowgap::conformance_collision
+  LABELS plugin collision)
+target_compile_definitions(collision_fcl_test PRIVATE
+  NARROWGAP_FCL_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_fcl>")
+add_dependencies(collision_fcl_test narrowgap_collision_fcl)
