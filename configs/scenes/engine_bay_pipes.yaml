@@ -40,6 +40,10 @@ obstacles:
     shape: box
     size: [175, 180, 160]
     pose: {position: [472.5, 550, 800]}
+  - name: upper_tie_bar              # bonnet lock carrier of the front-end module, x 392..462, z 840..880:
+    shape: box                       # hides the gap from below, so that it is seen only from about its height
+    size: [70, 760, 40]
+    pose: {position: [427, 0, 860]}
   # --- cooling pack and engine ---------------------------------------------------------------
   - name: radiator_condenser         # mesh with fins: x 550..615, y -370..370, z 420..860
     shape: mesh

@@ -9,10 +9,10 @@ description: "Right hand into the 19 mm opening between a compression fitting an
 scene:
   obstacles:
     # --- enclosure (car engine bay; world frame as in engine_bay_pipes: x into the car) -------
-    - name: front_crossmember        # x 300..380, top at 800
-      shape: box
-      size: [80, 1700, 420]
-      pose: {position: [340, 0, 590]}
+    - name: front_crossmember        # x 300..380, top at 850 (a higher front than the SUV of engine_bay_pipes):
+      shape: box                     # it hides the opening from the standing fingertip
+      size: [80, 1700, 470]
+      pose: {position: [340, 0, 615]}
     - name: floor_pan                # z 260..270
       shape: box
       size: [700, 1280, 10]
