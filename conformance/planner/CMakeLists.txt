@@ -1,1 +1,17 @@
 # The planner conformance suite: library narrowgap_conformance_planner (alias narrowgap::conformance_planner).
+# Value-parameterised GoogleTest cases every PathPlanner backend must pass, an
+# analytic collision world to run them on, and a loader of plugin factories.
+if(NOT NARROWGAP_BUILD_TESTS)
+  return()
+endif()
+
+add_library(narrowgap_conformance_planner STATIC
+  src/analytic_world.cpp
+  src/planner_suite.cpp
+  src/plugin_factory.cpp)
+add_library(narrowgap::conformance_planner ALIAS narrowgap_conformance_planner)
+target_include_directories(narrowgap_conformance_planner PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(narrowgap_conformance_planner PUBLIC narrowgap::interfaces GTest::gtest PRIVATE ${CMAKE_DL_LIBS})
+narrowgap_project_target(narrowgap_conformance_planner)
