@@ -1,0 +1,50 @@
+// The `options:` map of the ompl planner, parsed in one place into a struct
+// with defaults and units (as ceres::Solver::Options).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "narrowgap/options.h"
+
+namespace narrowgap::ompl_planner {
+
+// Names accepted by the `algorithm` option: OMPL's class names.
+const std::vector<std::string>& algorithmNames();
+// True for the asymptotically optimal planners, which use the clearance objective.
+bool isOptimizingAlgorithm(const std::string& algorithm);
+
+struct OmplPlannerOptions {
+  // The OMPL planner. RRTConnect finds a feasible path fast; the smoothing below
+  // then gives it clearance. RRTstar, BITstar and PRMstar optimise the clearance
+  // objective until max_iterations (or the time limit).
+  std::string algorithm = "RRTConnect";
+  // Wall-clock budget of the whole plan(), seconds; 0 takes PathRequest::time_limit_s.
+  double time_limit_s = 0.0;
+  // Optimizing planners stop after this many iterations (RRTstar: samples, BITstar:
+  // queue expansions, PRMstar: roadmap milestones), which keeps them repeatable;
+  // 0 picks a default per algorithm. The time limit still applies.
+  int max_iterations = 0;
+  // Longest tree edge of RRTConnect and RRTstar, mm; 0 lets OMPL choose (20 % of the bounds' extent).
+  double range_mm = 0.0;
+  // Largest spacing of the collision checks along a motion, mm. States are checked
+  // with the sphere radius inflated to sqrt(r^2 + (s/2)^2), which keeps the true
+  // sphere free between two checks at most s apart.
+  double check_resolution_mm = 1.0;
+  // Share of the planner's samples drawn near the medial axis of the free space
+  // (uniform samples moved uphill in clearance), which finds narrow gaps; 0 = uniform only.
+  double medial_fraction = 0.5;
+  // Rounds of OMPL's PathSimplifier (vertex reduction, shortcuts, collapsing close vertices).
+  int simplify_rounds = 3;
+  // Iterations of the clearance smoothing (0 turns it off) and its waypoint spacing, mm.
+  int smooth_iterations = 60;
+  double smooth_spacing_mm = 4.0;
+  // Objective of the optimizing planners: cost = length * (1 + clearance_weight * deficit^2),
+  // deficit = max(0, 1 - clearance / preferred_clearance).
+  double clearance_weight = 4.0;
+};
+
+// Reads every option (throws OptionsError naming the key for a bad value or an unknown key).
+OmplPlannerOptions parseOptions(const PluginOptions& options);
+
+}  // namespace narrowgap::ompl_planner

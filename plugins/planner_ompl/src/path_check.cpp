@@ -1,0 +1,98 @@
+#include "path_check.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace narrowgap::ompl_planner {
+
+double pathLength(const Polyline& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+PathReport checkPath(SphereProbe& probe, const Polyline& path, double spacing_mm) {
+  PathReport report;
+  if (path.empty()) {
+    report.free = false;
+    return report;
+  }
+  for (const auto& p : path) {
+    if (!probe.bounds().contains(p)) {
+      report.free = false;
+      report.bad_segment = 0;
+      return report;
+    }
+  }
+  const auto sample = [&](const Eigen::Vector3d& p, bool end_point) {
+    const double d = probe.clearance(p);
+    report.min_clearance_mm = std::min(report.min_clearance_mm, d);
+    return end_point ? d > 0.0 : d > probe.marginMm();
+  };
+  if (!sample(path.front(), true)) report.free = false;
+  for (std::size_t s = 1; s < path.size() && report.free; ++s) {
+    const Eigen::Vector3d& a = path[s - 1];
+    const Eigen::Vector3d& b = path[s];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing_mm)));
+    for (int i = 1; i <= n; ++i) {
+      const bool end_point = s + 1 == path.size() && i == n;
+      const Eigen::Vector3d p = i == n ? b : Eigen::Vector3d(a + (b - a) * (static_cast<double>(i) / n));
+      if (!sample(p, end_point)) {
+        report.free = false;
+        report.bad_segment = s - 1;
+        break;
+      }
+    }
+  }
+  return report;
+}
+
+bool segmentKeepsClearance(SphereProbe& probe, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                           double required_mm, double spacing_mm) {
+  if (!probe.bounds().contains(a_W) || !probe.bounds().contains(b_W)) return false;  // the box is convex
+  const double length = (b_W - a_W).norm();
+  const Eigen::Vector3d direction = length > 0.0 ? Eigen::Vector3d((b_W - a_W) / length) : Eigen::Vector3d::Zero();
+  const double floor_mm = std::max(required_mm - probe.marginMm(), probe.marginMm());
+  double t = 0.0;
+  while (true) {
+    const double d = probe.clearance(a_W + direction * t);
+    if (d <= floor_mm) return false;
+    if (t >= length) return true;
+    const double step = std::max(d - required_mm, spacing_mm);
+    t = std::min(t + step, length);
+  }
+}
+
+bool motionFree(SphereProbe& probe, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, double spacing_mm,
+                bool b_is_end_point, double* last_valid_t) {
+  if (last_valid_t != nullptr) *last_valid_t = 0.0;
+  if (!probe.bounds().contains(b_W)) return false;  // a is inside and the box is convex
+  const double length = (b_W - a_W).norm();
+  if (length == 0.0) return true;
+  const Eigen::Vector3d direction = (b_W - a_W) / length;
+  double t = 0.0;
+  double d = probe.clearance(a_W);
+  while (t < length) {
+    const double next = std::min(t + std::max(d, spacing_mm), length);
+    d = probe.clearance(a_W + direction * next);
+    const bool ok = next == length && b_is_end_point ? d > 0.0 : d > probe.marginMm();
+    if (!ok) {
+      if (last_valid_t != nullptr) *last_valid_t = t / length;
+      return false;
+    }
+    t = next;
+  }
+  return true;
+}
+
+double segmentMinClearance(SphereProbe& probe, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                           double spacing_mm) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b_W - a_W).norm() / spacing_mm)));
+  double least = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= n; ++i) {
+    least = std::min(least, probe.clearance(a_W + (b_W - a_W) * (static_cast<double>(i) / n)));
+  }
+  return least;
+}
+
+}  // namespace narrowgap::ompl_planner

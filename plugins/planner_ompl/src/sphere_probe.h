@@ -1,0 +1,54 @@
+// The planner's view of the collision world: the sphere S's clearance,
+// validity and clearance gradient at a centre point. Units: mm, frame W.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "narrowgap/collision_world.h"
+#include "narrowgap/geometry.h"
+
+namespace narrowgap::ompl_planner {
+
+// Inflation that makes discrete checks conservative: when two centres at most
+// `spacing_mm` apart are free for a sphere of radius r + margin, the sphere of
+// radius r is free on the whole segment between them (the worst obstacle is a
+// point or an edge: the chord of a ball of radius r + margin, length spacing,
+// stays at least r from its centre).
+double checkMargin(double radius_mm, double spacing_mm);
+
+class SphereProbe {
+ public:
+  SphereProbe(CollisionWorld& world, double radius_mm, double margin_mm, const Aabb& bounds)
+      : world_(world), radius_mm_(radius_mm), margin_mm_(margin_mm), bounds_(bounds) {}
+
+  // Signed clearance of the sphere at p_W, mm.
+  double clearance(const Eigen::Vector3d& p_W) {
+    ++distance_queries_;
+    return world_.sphereDistance(p_W, radius_mm_);
+  }
+  // Inside the bounds and free with the safety margin.
+  bool valid(const Eigen::Vector3d& p_W) {
+    if (!bounds_.contains(p_W)) return false;
+    ++free_queries_;
+    return world_.sphereFree(p_W, radius_mm_ + margin_mm_);
+  }
+  // Central-difference gradient of clearance(), step h_mm; zero where flat.
+  Eigen::Vector3d gradient(const Eigen::Vector3d& p_W, double h_mm);
+
+  double radiusMm() const { return radius_mm_; }
+  double marginMm() const { return margin_mm_; }
+  const Aabb& bounds() const { return bounds_; }
+  std::uint64_t distanceQueries() const { return distance_queries_; }
+  std::uint64_t freeQueries() const { return free_queries_; }
+
+ private:
+  CollisionWorld& world_;
+  double radius_mm_;
+  double margin_mm_;
+  Aabb bounds_;
+  std::uint64_t distance_queries_ = 0;
+  std::uint64_t free_queries_ = 0;
+};
+
+}  // namespace narrowgap::ompl_planner

@@ -1,0 +1,54 @@
+// The state sampler of every OMPL planner here: uniform samples of the bounds,
+// a share retracted onto the medial axis of the free space, and (when a
+// feasible path is known) a share drawn around that path. Seeded locally (see
+// seeding.h). Units: mm.
+#pragma once
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sphere_probe.h"
+
+namespace narrowgap::ompl_planner {
+
+// A path to sample around, with its cumulative arc length.
+struct PathHint {
+  explicit PathHint(std::vector<Eigen::Vector3d> points);
+  // The point at arc length s (clamped to the path).
+  Eigen::Vector3d at(double s_mm) const;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> cumulative_mm;  // cumulative_mm[i]: length up to points[i]
+  double length_mm() const { return cumulative_mm.empty() ? 0.0 : cumulative_mm.back(); }
+};
+
+// How the samplers of one plan draw; shared by all of them.
+struct SamplingBias {
+  SphereProbe* probe = nullptr;
+  double medial_fraction = 0.0;  // share of samples moved onto the medial axis
+  std::shared_ptr<const PathHint> hint;
+  double hint_fraction = 0.0;  // share of samples drawn around the hint
+};
+
+// Uniform samples, a share of them retracted onto the medial axis of the free
+// space (MAPRM): from a uniform point, walk along the clearance gradient while
+// the clearance grows as fast as the distance walked; where it stops doing so,
+// another obstacle is as near, which happens in every gap. A walk that leaves
+// the bounds keeps the uniform point. Hint samples: a uniform point of the hint
+// path by arc length, moved by Gaussian noise of half the clearance there, so
+// that trees and roadmaps can follow a known narrow passage.
+class SphereStateSampler : public ompl::base::RealVectorStateSampler {
+ public:
+  SphereStateSampler(const ompl::base::StateSpace* space, std::uint32_t seed, SamplingBias bias);
+  void sampleUniform(ompl::base::State* state) override;
+
+ private:
+  bool retract(Eigen::Vector3d& p_W);
+  void sampleHint(Eigen::Vector3d& p_W);
+  SamplingBias bias_;
+};
+
+}  // namespace narrowgap::ompl_planner
