@@ -35,7 +35,7 @@ const PluginRegistry& registry() {
   return r;
 }
 
-struct Run {
+struct StudyOutput {
   RunOutcome outcome;
   json result;
   std::vector<std::string> header;
@@ -43,12 +43,12 @@ struct Run {
   std::string csv;
 };
 
-Run runStudyFile(const fs::path& file, std::vector<std::string> overrides, const std::string& tag) {
+StudyOutput runStudyFile(const fs::path& file, std::vector<std::string> overrides, const std::string& tag) {
   const Study study = loadStudy(file, overrides);
   RunSettings settings;
   settings.output_dir = fs::path(NARROWGAP_BINARY_DIR) / "test-out" / tag;
   settings.quiet = true;
-  Run run;
+  StudyOutput run;
   run.outcome = runStudy(study, registry(), settings);
   std::ifstream result(settings.output_dir / "result.json");
   run.result = json::parse(result);
@@ -72,7 +72,7 @@ Run runStudyFile(const fs::path& file, std::vector<std::string> overrides, const
 
 // q from a trajectory row: columns 1..dof are the joints in model order, in
 // degrees (mm for prismatic joints).
-Eigen::VectorXd configuration(const ManikinModel& model, const Run& run, std::size_t row) {
+Eigen::VectorXd configuration(const ManikinModel& model, const StudyOutput& run, std::size_t row) {
   Eigen::VectorXd q(model.dof());
   for (int i = 0; i < model.dof(); ++i) {
     EXPECT_EQ(run.header[1 + i], model.links[i].joint_name);
@@ -90,7 +90,7 @@ double signedDistance(const ManikinModel& model, CollisionWorld& world, const Ei
   return world.minBodyDistance(DistanceQuery{}).distance_mm;
 }
 
-void expectValidMotion(const fs::path& study_file, const Run& run) {
+void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
   const Study study = loadStudy(study_file);
   const auto model = buildDefaultManikin(study.manikin.stature_mm.value_or(1755.0));
   auto scene = std::make_shared<SceneGeometry>(study.scene);
@@ -148,7 +148,7 @@ class ShippedStudy : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedStudy, PlansAValidMotionIntoTheGap) {
   const fs::path file = kSource / "configs" / "studies" / (GetParam() + ".yaml");
-  const Run run = runStudyFile(file, kReduced, GetParam());
+  const StudyOutput run = runStudyFile(file, kReduced, GetParam());
   ASSERT_EQ(run.result["status"], "success") << run.result.value("reason", "");
   EXPECT_EQ(run.outcome.status, RunStatus::kSuccess);
   EXPECT_TRUE(run.result["success"].get<bool>());
@@ -164,9 +164,9 @@ TEST(StudyRun, SameSeedSameResultWhateverTheThreadCount) {
   const fs::path file = kSource / "configs" / "studies" / "engine_bay_pipes.yaml";
   auto one = kReduced;
   one.back() = "parameters.threads=1";
-  const Run a = runStudyFile(file, one, "threads1");
-  const Run b = runStudyFile(file, kReduced, "threads2");
-  const Run c = runStudyFile(file, kReduced, "threads2-again");
+  const StudyOutput a = runStudyFile(file, one, "threads1");
+  const StudyOutput b = runStudyFile(file, kReduced, "threads2");
+  const StudyOutput c = runStudyFile(file, kReduced, "threads2-again");
   EXPECT_EQ(a.csv, b.csv);
   EXPECT_EQ(b.csv, c.csv);
   EXPECT_EQ(a.result["angles"], b.result["angles"]);
@@ -174,7 +174,7 @@ TEST(StudyRun, SameSeedSameResultWhateverTheThreadCount) {
 }
 
 TEST(StudyRun, SlotNarrowerThanAFingerHasNoPlan) {
-  const Run run = runStudyFile(kSource / "tests" / "data" / "planner" / "narrow_slot.yaml", kReduced, "narrow_slot");
+  const StudyOutput run = runStudyFile(kSource / "tests" / "data" / "planner" / "narrow_slot.yaml", kReduced, "narrow_slot");
   EXPECT_EQ(run.outcome.status, RunStatus::kNoPlan);
   EXPECT_EQ(run.result["status"], "no_plan");
   EXPECT_FALSE(run.result["success"].get<bool>());
