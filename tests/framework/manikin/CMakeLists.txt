@@ -1,1 +1,15 @@
 # Tests of framework/src/manikin.
+narrowgap_add_test(manikin_kinematics_test
+  SOURCES chain_fk_test.cpp jacobian_test.cpp
+  LIBRARIES narrowgap::framework
+  LABELS framework manikin)
+
+narrowgap_add_test(manikin_default_test
+  SOURCES anthropometry_test.cpp default_model_test.cpp posture_test.cpp
+  LIBRARIES narrowgap::framework
+  LABELS framework manikin)
+
+narrowgap_add_test(manikin_file_test
+  SOURCES manikin_file_test.cpp
+  LIBRARIES narrowgap::framework
+  LABELS framework manikin)
