@@ -63,5 +63,25 @@ TEST(CliPlugins, TestFixturesAreNotInTheRealPluginFolder) {
   EXPECT_THAT(r.output, Not(HasSubstr("libnarrowgap_test_")));
 }
 
+// An installed copy (bin/narrowgap, lib/libnarrowgap_framework, plugins in
+// lib/narrowgap/plugins) finds its own plugins through the library's place,
+// and does not load the build tree's.
+TEST(CliPlugins, AnInstalledCopyLoadsThePluginsNextToItsFrameworkLibrary) {
+  namespace fs = std::filesystem;
+  ScratchDir prefix;
+  fs::create_directories(prefix.path() / "bin");
+  fs::create_directories(prefix.path() / "lib" / "narrowgap" / "plugins");
+  fs::copy_file(NARROWGAP_CLI, prefix.path() / "bin" / "narrowgap");
+  fs::copy_file(NARROWGAP_FRAMEWORK_LIBRARY, prefix.path() / "lib" / NARROWGAP_FRAMEWORK_SONAME);
+  const fs::path plugin = prefix.path() / "lib" / "narrowgap" / "plugins" / "libnarrowgap_test_dummy_ik.so";
+  fs::copy_file(fs::path(fixtureFolder(0)) / "libnarrowgap_test_dummy_ik.so", plugin);
+  // The copied executable still carries the build tree's RUNPATH; LD_LIBRARY_PATH wins over it.
+  const CliResult r = runProgram((prefix.path() / "bin" / "narrowgap").string(), {"plugins"},
+                                 {{"LD_LIBRARY_PATH", (prefix.path() / "lib").string()}});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("dummy  1.0.0  test fixture: converges at once  " + plugin.string()));
+  EXPECT_THAT(r.output, Not(HasSubstr(NARROWGAP_BINARY_DIR "/")));
+}
+
 }  // namespace
 }  // namespace narrowgap::test

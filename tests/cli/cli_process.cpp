@@ -33,8 +33,8 @@ std::vector<std::string> childEnvironment(const EnvChanges& changes) {
 
 }  // namespace
 
-CliResult runCli(const std::vector<std::string>& args, const EnvChanges& env) {
-  std::vector<std::string> argv_text = {NARROWGAP_CLI};
+CliResult runProgram(const std::string& program, const std::vector<std::string>& args, const EnvChanges& env) {
+  std::vector<std::string> argv_text = {program};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());

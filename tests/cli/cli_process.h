@@ -17,8 +17,13 @@ struct CliResult {
 // Environment changes for the child: a value sets the variable, nullopt unsets it.
 using EnvChanges = std::map<std::string, std::optional<std::string>>;
 
-// Runs NARROWGAP_CLI with `args`. NARROWGAP_PLUGIN_PATH is unset unless `env` sets it.
-CliResult runCli(const std::vector<std::string>& args, const EnvChanges& env = {});
+// Runs `program` with `args`. NARROWGAP_PLUGIN_PATH is unset unless `env` sets it.
+CliResult runProgram(const std::string& program, const std::vector<std::string>& args, const EnvChanges& env = {});
+
+// Runs the built `narrowgap` (NARROWGAP_CLI).
+inline CliResult runCli(const std::vector<std::string>& args, const EnvChanges& env = {}) {
+  return runProgram(NARROWGAP_CLI, args, env);
+}
 
 // The fixture plugin folders, colon-separated, for NARROWGAP_PLUGIN_PATH.
 std::string fixturePluginPath();

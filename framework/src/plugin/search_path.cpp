@@ -1,5 +1,6 @@
 // Where plugins are looked for: the build tree, the install tree, then
-// NARROWGAP_PLUGIN_PATH.
+// NARROWGAP_PLUGIN_PATH. The install tree is found from the framework library
+// actually loaded (dladdr), so a relocated install finds its own plugins.
 #include <dlfcn.h>
 
 #include <cstdlib>
@@ -47,8 +48,13 @@ void appendOnce(std::vector<fs::path>& folders, const fs::path& folder) {
 
 std::vector<fs::path> PluginRegistry::defaultSearchPath() {
   std::vector<fs::path> folders;
-  appendOnce(folders, fs::path(NARROWGAP_PLUGIN_BUILD_DIR));
-  appendOnce(folders, pluginFolderNextToFramework());
+  // The build tree mirrors the install tree, so the two folders coincide when
+  // this library runs from the build tree. An installed copy skips the build
+  // tree it was built in: its plugins would shadow the installed ones.
+  const fs::path installed = pluginFolderNextToFramework();
+  const fs::path built = fs::path(NARROWGAP_PLUGIN_BUILD_DIR);
+  if (installed.empty()) appendOnce(folders, built);
+  appendOnce(folders, installed);
   if (const char* env = std::getenv("NARROWGAP_PLUGIN_PATH")) {
     const std::string path = env;
     std::size_t begin = 0;
