@@ -3,16 +3,26 @@
 if(NOT NARROWGAP_BUILD_TESTS)
   return()
 endif()
-add_library(narrowgap_conformance_ik STATIC
+
+# The suite's reference problems without the tests (no GoogleTest): the small
+# manikins, the closed-form collision world and the random cases, for a
+# backend's own tests and benchmarks: narrowgap::conformance_ik_cases.
+add_library(narrowgap_conformance_ik_cases STATIC
   src/analytic_world.cpp
   src/ik_cases.cpp
-  src/ik_fixtures.cpp
-  src/ik_suite_tests.cpp
-  src/ik_test_manikin.cpp
-  src/plugin_factory.cpp)
-add_library(narrowgap::conformance_ik ALIAS narrowgap_conformance_ik)
-target_include_directories(narrowgap_conformance_ik PUBLIC
+  src/ik_test_manikin.cpp)
+add_library(narrowgap::conformance_ik_cases ALIAS narrowgap_conformance_ik_cases)
+target_include_directories(narrowgap_conformance_ik_cases PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(narrowgap_conformance_ik PUBLIC narrowgap::framework GTest::gtest PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(narrowgap_conformance_ik_cases PUBLIC narrowgap::framework)
+narrowgap_project_target(narrowgap_conformance_ik_cases)
+
+add_library(narrowgap_conformance_ik STATIC
+  src/ik_fixtures.cpp
+  src/ik_suite_tests.cpp
+  src/plugin_factory.cpp)
+add_library(narrowgap::conformance_ik ALIAS narrowgap_conformance_ik)
+target_link_libraries(narrowgap_conformance_ik PUBLIC narrowgap::conformance_ik_cases GTest::gtest
+                      PRIVATE ${CMAKE_DL_LIBS})
 narrowgap_project_target(narrowgap_conformance_ik)

@@ -3,6 +3,7 @@
 # parts; the plugin module adds the registration.
 add_library(narrowgap_ik_gradient_core STATIC
   center_of_mass.cpp
+  damped_solve.cpp
   evaluation.cpp
   frame_task.cpp
   gradient_ik.cpp

@@ -19,9 +19,13 @@
 // the active set, and the step is recomputed. Joints not listed in
 // IkProblem::free_joints are never written.
 //
-// Stopping: every target met and the secondary step would lower f by less
-// than null_space_tolerance (converged); the iteration limit; or no progress
-// (stalled). `iterations` counts the trial steps evaluated.
+// Globalisation (damped_solve.h): until the targets are first met a step must
+// reduce their error; from then on the exact-penalty merit f + rho |e|_1,
+// with a second-order correction when a secondary step only broke the
+// targets by its curvature. Stopping: every target met and the secondary
+// step would lower f by less than null_space_tolerance (converged); the
+// iteration limit; or no progress (stalled). `iterations` counts the
+// configurations evaluated after the warm start.
 //
 // The workspace is sized on the first solve of a problem shape and reused, so
 // a warm-started solve along a trace allocates nothing inside its loop.

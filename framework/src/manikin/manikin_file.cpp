@@ -80,7 +80,11 @@ class ManikinFileReader {
     }
     auto model = std::make_shared<ManikinModel>(*buildDefaultManikin(stature));
     if (has(root_, "name")) model->name = r_.string(root_["name"], "name");
-    if (has(root_, "joints")) readJointOverrides(*model);
+    if (has(root_, "joints")) {
+      readJointOverrides(*model);
+      // A new neutral posture may bring shapes together (or apart).
+      model->body.self_pairs = manikin_detail::selfCollisionPairs(*model, manikin_detail::referencePostures(*model));
+    }
     return model;
   }
 

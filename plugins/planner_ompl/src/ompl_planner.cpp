@@ -21,8 +21,8 @@ constexpr double kSearchShare = 0.85;
 constexpr double kRetractSpacingMm = 2.0;  // waypoint spacing of a retracted path
 // The optimizing planner's search: its own seed streams, its budget for a first
 // solution, and the share of its samples drawn around the feasible path.
-constexpr std::uint64_t kOptimizerAttempt = 1000;
-constexpr std::uint64_t kSimplifierAttempt = 1001;
+constexpr std::uint64_t kOptimizerAttempt = 1'000'000'000;  // beyond any count of RRTConnect attempts
+constexpr std::uint64_t kSimplifierAttempt = kOptimizerAttempt + 1;
 constexpr std::uint64_t kOptimizerFirstSolutionIterations = 20000;
 constexpr double kHintFraction = 0.3;
 
@@ -51,8 +51,7 @@ PathResult failure(PathStatus status, std::string message) {
 }
 
 struct SearchAttempts {
-  Polyline path;  // valid for the request's sphere; empty when nothing was found
-  bool stopped_by_time = false;
+  Polyline path;        // valid for the request's sphere; empty when nothing was found
   std::string summary;  // what was tried
 };
 
@@ -86,7 +85,6 @@ SearchAttempts searchFeasible(SphereProbe& probe, CollisionWorld& world, const E
       stage_settings.preferred_clearance_mm += probe.radiusMm() - radius;
       const SearchOutcome outcome = searchWithOmpl(stage, start, goal, stage_settings, deadline);
       total_iterations += outcome.iterations;
-      out.stopped_by_time = outcome.stopped_by_time;
       if (!outcome.solved) {
         last_reason = outcome.reason;
         continue;
@@ -258,7 +256,7 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
     optimize.first_solution_iterations = kOptimizerFirstSolutionIterations;
     optimize.improvement_iterations = options_.max_iterations > 0 ? static_cast<std::uint64_t>(options_.max_iterations)
                                                                   : defaultImprovementIterations(options_.algorithm);
-    optimize.hint = std::make_shared<PathHint>(feasible);
+    optimize.hint = std::make_shared<PathHint>(feasible, probe);
     optimize.hint_fraction = kHintFraction;
     optimize.attempt = kOptimizerAttempt;
     const SearchOutcome outcome = searchWithOmpl(probe, start, goal, optimize, search_deadline);

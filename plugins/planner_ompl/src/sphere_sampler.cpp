@@ -12,26 +12,44 @@ constexpr double kClimbSlope = 0.9;  // clearance gained per mm walked while no 
 constexpr double kFirstStepMm = 1.0;
 constexpr int kBisections = 6;
 constexpr double kMinHintSigmaMm = 0.2;
+constexpr double kHintPieceMm = 1.0;
+constexpr double kMinWeightClearanceMm = 0.5;  // caps the weight of a piece at 2 per mm
 }  // namespace
 
-PathHint::PathHint(std::vector<Eigen::Vector3d> points_W) : points(std::move(points_W)) {
-  cumulative_mm.reserve(points.size());
-  double s = 0.0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (i > 0) s += (points[i] - points[i - 1]).norm();
-    cumulative_mm.push_back(s);
+PathHint::PathHint(const std::vector<Eigen::Vector3d>& path_W, SphereProbe& probe) {
+  for (std::size_t i = 0; i < path_W.size(); ++i) {
+    if (i == 0) {
+      points_.push_back(path_W[0]);
+      continue;
+    }
+    const Eigen::Vector3d& a = path_W[i - 1];
+    const Eigen::Vector3d& b = path_W[i];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kHintPieceMm)));
+    for (int k = 1; k <= n; ++k) points_.push_back(k == n ? b : Eigen::Vector3d(a + (b - a) * (double(k) / n)));
+  }
+  clearance_mm_.reserve(points_.size());
+  for (const auto& p : points_) clearance_mm_.push_back(probe.clearance(p));
+  double total = 0.0;
+  for (std::size_t i = 1; i < points_.size(); ++i) {
+    const double narrow = std::max(std::min(clearance_mm_[i - 1], clearance_mm_[i]), kMinWeightClearanceMm);
+    total += (points_[i] - points_[i - 1]).norm() / narrow;
+    cumulative_.push_back(total);
   }
 }
 
-Eigen::Vector3d PathHint::at(double s_mm) const {
-  if (points.size() < 2) return points.empty() ? Eigen::Vector3d::Zero() : points.front();
-  const auto it = std::upper_bound(cumulative_mm.begin(), cumulative_mm.end(), s_mm);
-  if (it == cumulative_mm.begin()) return points.front();
-  if (it == cumulative_mm.end()) return points.back();
-  const std::size_t i = static_cast<std::size_t>(it - cumulative_mm.begin());
-  const double span = cumulative_mm[i] - cumulative_mm[i - 1];
-  const double t = span > 0.0 ? (s_mm - cumulative_mm[i - 1]) / span : 0.0;
-  return points[i - 1] + t * (points[i] - points[i - 1]);
+Eigen::Vector3d PathHint::at(double u, double* clearance_mm) const {
+  if (cumulative_.empty() || !(cumulative_.back() > 0.0)) {
+    *clearance_mm = clearance_mm_.empty() ? 0.0 : clearance_mm_.front();
+    return points_.empty() ? Eigen::Vector3d::Zero() : points_.front();
+  }
+  const double w = u * cumulative_.back();
+  const std::size_t i = std::min<std::size_t>(
+      static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), w) - cumulative_.begin()),
+      cumulative_.size() - 1);
+  const double begin = i == 0 ? 0.0 : cumulative_[i - 1];
+  const double t = std::clamp((w - begin) / (cumulative_[i] - begin), 0.0, 1.0);
+  *clearance_mm = std::min(clearance_mm_[i], clearance_mm_[i + 1]);
+  return points_[i] + t * (points_[i + 1] - points_[i]);
 }
 
 SphereStateSampler::SphereStateSampler(const ob::StateSpace* space, std::uint32_t seed, SamplingBias bias)
@@ -56,9 +74,9 @@ void SphereStateSampler::sampleUniform(ob::State* state) {
 }
 
 void SphereStateSampler::sampleHint(Eigen::Vector3d& p_W) {
-  const PathHint& hint = *bias_.hint;
-  const Eigen::Vector3d on_path = hint.at(rng_.uniformReal(0.0, hint.length_mm()));
-  const double sigma = 0.5 * std::max(bias_.probe->clearance(on_path), kMinHintSigmaMm);
+  double clearance = 0.0;
+  const Eigen::Vector3d on_path = bias_.hint->at(rng_.uniform01(), &clearance);
+  const double sigma = 0.5 * std::max(clearance, kMinHintSigmaMm);
   Eigen::Vector3d q = on_path;
   for (int i = 0; i < 3; ++i) q[i] += rng_.gaussian(0.0, sigma);
   p_W = bias_.probe->bounds().contains(q) ? q : on_path;

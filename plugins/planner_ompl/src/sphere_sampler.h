@@ -15,14 +15,19 @@
 
 namespace narrowgap::ompl_planner {
 
-// A path to sample around, with its cumulative arc length.
-struct PathHint {
-  explicit PathHint(std::vector<Eigen::Vector3d> points);
-  // The point at arc length s (clamped to the path).
-  Eigen::Vector3d at(double s_mm) const;
-  std::vector<Eigen::Vector3d> points;
-  std::vector<double> cumulative_mm;  // cumulative_mm[i]: length up to points[i]
-  double length_mm() const { return cumulative_mm.empty() ? 0.0 : cumulative_mm.back(); }
+// A path to sample around, cut into pieces at most 1 mm long, each weighted by
+// its length over its clearance: narrow stretches, where a tree needs its
+// samples, get most of them.
+class PathHint {
+ public:
+  PathHint(const std::vector<Eigen::Vector3d>& path_W, SphereProbe& probe);
+  // A point of the path for u in [0, 1), and the clearance there.
+  Eigen::Vector3d at(double u, double* clearance_mm) const;
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<double> clearance_mm_;  // at points_
+  std::vector<double> cumulative_;    // cumulative weight up to the end of piece i
 };
 
 // How the samplers of one plan draw; shared by all of them.
@@ -37,8 +42,8 @@ struct SamplingBias {
 // space (MAPRM): from a uniform point, walk along the clearance gradient while
 // the clearance grows as fast as the distance walked; where it stops doing so,
 // another obstacle is as near, which happens in every gap. A walk that leaves
-// the bounds keeps the uniform point. Hint samples: a uniform point of the hint
-// path by arc length, moved by Gaussian noise of half the clearance there, so
+// the bounds keeps the uniform point. Hint samples: a point of the hint path
+// (PathHint's weights), moved by Gaussian noise of half the clearance there, so
 // that trees and roadmaps can follow a known narrow passage.
 class SphereStateSampler : public ompl::base::RealVectorStateSampler {
  public:

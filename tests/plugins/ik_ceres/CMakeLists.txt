@@ -13,5 +13,5 @@ add_dependencies(ik_ceres_conformance_test narrowgap_ik_ceres)
 
 narrowgap_add_test(ik_ceres_test
   SOURCES ceres_ik_test.cpp ik_cost_jacobian_test.cpp
-  LIBRARIES narrowgap_ik_ceres_core narrowgap::conformance_ik
+  LIBRARIES narrowgap_ik_ceres_core narrowgap::conformance_ik_cases
   LABELS ik ceres)

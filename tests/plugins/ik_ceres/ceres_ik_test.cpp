@@ -222,7 +222,3 @@ TEST(CeresIk, CapabilitiesAreAllOn) {
 
 }  // namespace
 }  // namespace narrowgap
-
-// This binary links the conformance library for its fixtures only; the suite
-// itself is instantiated in its own test binary.
-GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(IkConformance);

@@ -1,14 +1,14 @@
-# Tests of the gradient IK backend. The support library (a small manikin, a
-# closed-form collision world, checks) is shared with bench/ik/ik_gradient_bench.cpp.
+# Tests of the gradient IK backend: the conformance suite on the plugin file,
+# and tests of the solver's parts and behaviour on a small manikin of its own
+# (support/), with the conformance suite's closed-form collision world.
 add_library(narrowgap_ik_gradient_test_support STATIC
-  support/analytic_world.cpp
   support/ik_test_helpers.cpp
   support/test_manikin.cpp)
 target_include_directories(narrowgap_ik_gradient_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(narrowgap_ik_gradient_test_support PUBLIC narrowgap::framework)
 narrowgap_project_target(narrowgap_ik_gradient_test_support)
 
-set(ik_gradient_test_libs narrowgap_ik_gradient_core narrowgap_ik_gradient_test_support)
+set(ik_gradient_test_libs narrowgap_ik_gradient_core narrowgap_ik_gradient_test_support narrowgap::conformance_ik_cases)
 narrowgap_add_test(ik_gradient_parts_test SOURCES parts_test.cpp LIBRARIES ${ik_gradient_test_libs}
                    LABELS ik_gradient)
 narrowgap_add_test(ik_gradient_solve_test SOURCES solve_test.cpp LIBRARIES ${ik_gradient_test_libs}

@@ -7,9 +7,9 @@
 #include <atomic>
 #include <cstdlib>
 
-#include "analytic_world.h"
 #include "gradient_ik.h"
 #include "ik_test_helpers.h"
+#include "narrowgap/conformance/analytic_world.h"
 #include "test_manikin.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -55,7 +55,7 @@ TEST(GradientIkAllocations, TraceSolvesDoNotAllocateInTheLoop) {
   GradientIk solver(model, GradientIkOptions{});
   const auto body = std::shared_ptr<const BodyGeometry>(model, &model->body);
   const auto data = testing::kinematicsAt(*model, home);
-  testing::AnalyticWorld world(
+  conformance::AnalyticWorld world(
       body, {{data.X_WF[model->right_hand.end_effector].translation() + Eigen::Vector3d(260, 30, 240), 20.0}});
   IkProblem p = testing::rightReach(*model, data, FrameTarget::Orientation::kFull, free);
   p.targets[0].p_W += Eigen::Vector3d(200.0, 0.0, 200.0);

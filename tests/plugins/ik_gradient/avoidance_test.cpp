@@ -1,5 +1,5 @@
 // The secondary objectives that need more than the joints: the obstacle
-// potential of Eq. 3 (through a closed-form CollisionWorld), self-collision
+// potential of Eq. 3 (through the conformance suite's closed-form world), self-collision
 // avoidance and balance, each solved in the null space of the hard targets.
 #include <gtest/gtest.h>
 
@@ -7,16 +7,16 @@
 #include <cmath>
 #include <limits>
 
-#include "analytic_world.h"
 #include "gradient_ik.h"
 #include "ik_test_helpers.h"
+#include "narrowgap/conformance/analytic_world.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "test_manikin.h"
 
 namespace narrowgap {
 namespace {
 
-using testing::AnalyticWorld;
+using conformance::AnalyticWorld;
 using testing::kinematicsAt;
 
 class GradientIkAvoidance : public ::testing::Test {
@@ -83,7 +83,7 @@ TEST_F(GradientIkAvoidance, ObstaclePotentialPushesTheArmAway) {
     const IkResult r = solver_->solve(p, q_on);
     EXPECT_TRUE(r.converged()) << r.message;
     EXPECT_TRUE(testing::allTargetsMet(*model_, q_on, p));
-    EXPECT_GT(side.bodyQueries(), 0);
+    EXPECT_GT(side.queries(), 0);
     const double d_on = nearest(*model_, side, q_on, arm);
     EXPECT_GT(d_on, gap + 2.0) << "sign " << sign;
     EXPECT_TRUE(testing::withinLimits(*model_, q_on));
@@ -154,7 +154,7 @@ TEST_F(GradientIkAvoidance, SelfCollisionAvoidanceKeepsTheHandOffTheBody) {
   const IkResult r = solver_->solve(p, q_on);
   EXPECT_TRUE(r.converged()) << r.message;
   EXPECT_TRUE(testing::allTargetsMet(*model_, q_on, p));
-  EXPECT_GT(world.selfQueries(), 0);
+  EXPECT_GT(world.queries(), 0);
   EXPECT_GT(selfNearest(q_on), d_off + 1.0) << "off " << d_off;
 }
 

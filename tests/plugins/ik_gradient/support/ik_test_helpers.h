@@ -1,5 +1,5 @@
-// Small checks and problem builders shared by the gradient IK tests and the
-// benchmark, measured with the framework's kinematics, not the solver's.
+// Small checks and problem builders of the gradient IK tests, measured with
+// the framework's kinematics, not the solver's.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,6 @@
-// A small manikin for the gradient IK tests and benchmark, built in code so
-// that they do not wait for the built-in one: a 6-DoF root, a spine, two
+// A small manikin for the gradient IK tests, built in code (and unlike the
+// conformance suite's: zero comfort weight on the root, a stiff spine, soft
+// arms, capsules with self pairs hand-thigh and thorax-arm): a 6-DoF root, a spine, two
 // 9-DoF arms with fingertip frames, two 6-DoF legs with sole frames, masses,
 // capsule body shapes and a few self-collision pairs.
 #pragma once
