@@ -11,19 +11,19 @@
 #include <map>
 #include <string>
 
-#include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/obstacle_world.h"
 #include "narrowgap/conformance/plugin_factory.h"
 
 namespace narrowgap {
 namespace {
 
-using conformance::AnalyticWorld;
+using conformance::ObstacleWorld;
 
 constexpr double kPipeRadiusMm = 20.0;
 constexpr double kGapMm = 18.0;
 
 // Units: mm. The bay: x into it (opening at x = 0), y across, z up.
-PathRequest engineBay(AnalyticWorld& world) {
+PathRequest engineBay(ObstacleWorld& world) {
   const double t = 10.0;  // wall thickness
   world.addBox({400, -260, -10}, {400 + t, 260, 310}, "back_wall");
   world.addBox({0, -260, -10}, {400, -250, 310}, "left_wall");
@@ -52,7 +52,7 @@ void planEngineBay(benchmark::State& state, std::map<std::string, std::string> o
   const PlannerFactory factory = conformance::plannerFactoryFromPlugin(NARROWGAP_PLANNER_OMPL_PLUGIN);
   PluginOptions options;
   for (const auto& [key, value] : option_values) options.set(key, value);
-  AnalyticWorld world;
+  ObstacleWorld world;
   PathRequest request = engineBay(world);
   PlannerSetup setup;
   setup.scene = world.scene(request.bounds);

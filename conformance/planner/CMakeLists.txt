@@ -6,7 +6,7 @@ if(NOT NARROWGAP_BUILD_TESTS)
 endif()
 
 add_library(narrowgap_conformance_planner STATIC
-  src/analytic_world.cpp
+  src/obstacle_world.cpp
   src/planner_suite.cpp
   src/plugin_factory.cpp)
 add_library(narrowgap::conformance_planner ALIAS narrowgap_conformance_planner)

@@ -1,4 +1,4 @@
-#include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/obstacle_world.h"
 
 #include <algorithm>
 #include <cmath>
@@ -80,16 +80,16 @@ bool segmentHitsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Ei
 
 }  // namespace
 
-void AnalyticWorld::addBox(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W, std::string name) {
+void ObstacleWorld::addBox(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W, std::string name) {
   boxes_.push_back({0.5 * (min_W + max_W), 0.5 * (max_W - min_W).cwiseAbs(), std::move(name)});
 }
 
-void AnalyticWorld::addCapsule(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& p1_W, double radius_mm,
+void ObstacleWorld::addCapsule(const Eigen::Vector3d& p0_W, const Eigen::Vector3d& p1_W, double radius_mm,
                                std::string name) {
   capsules_.push_back({p0_W, p1_W, radius_mm, std::move(name)});
 }
 
-std::shared_ptr<const SceneGeometry> AnalyticWorld::scene(const Aabb& workspace) const {
+std::shared_ptr<const SceneGeometry> ObstacleWorld::scene(const Aabb& workspace) const {
   auto scene = std::make_shared<SceneGeometry>();
   for (const auto& b : boxes_) {
     Obstacle o;
@@ -113,7 +113,7 @@ std::shared_ptr<const SceneGeometry> AnalyticWorld::scene(const Aabb& workspace)
   return scene;
 }
 
-double AnalyticWorld::pointDistance(const Eigen::Vector3d& p_W, int* obstacle) const {
+double ObstacleWorld::pointDistance(const Eigen::Vector3d& p_W, int* obstacle) const {
   double best = std::numeric_limits<double>::infinity();
   int index = -1;
   for (std::size_t i = 0; i < boxes_.size(); ++i) {
@@ -136,7 +136,7 @@ double AnalyticWorld::pointDistance(const Eigen::Vector3d& p_W, int* obstacle) c
   return best;
 }
 
-CollisionCapabilities AnalyticWorld::capabilities() const {
+CollisionCapabilities ObstacleWorld::capabilities() const {
   CollisionCapabilities caps;
   caps.distance_tolerance_mm = 0.0;
   caps.penetration_tolerance_mm = 0.0;
@@ -146,20 +146,20 @@ CollisionCapabilities AnalyticWorld::capabilities() const {
   return caps;
 }
 
-std::unique_ptr<CollisionWorld> AnalyticWorld::clone() const {
-  auto copy = std::make_unique<AnalyticWorld>();
+std::unique_ptr<CollisionWorld> ObstacleWorld::clone() const {
+  auto copy = std::make_unique<ObstacleWorld>();
   copy->boxes_ = boxes_;
   copy->capsules_ = capsules_;
   return copy;
 }
 
-void AnalyticWorld::setBodyPoses(std::span<const Eigen::Isometry3d> /*X_WS*/) {}
+void ObstacleWorld::setBodyPoses(std::span<const Eigen::Isometry3d> /*X_WS*/) {}
 
-void AnalyticWorld::bodyDistances(const DistanceQuery& /*query*/, std::vector<ShapeDistance>& out) { out.clear(); }
+void ObstacleWorld::bodyDistances(const DistanceQuery& /*query*/, std::vector<ShapeDistance>& out) { out.clear(); }
 
-void AnalyticWorld::selfDistances(double /*max_distance_mm*/, std::vector<ShapeDistance>& out) { out.clear(); }
+void ObstacleWorld::selfDistances(double /*max_distance_mm*/, std::vector<ShapeDistance>& out) { out.clear(); }
 
-bool AnalyticWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
+bool ObstacleWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
   ++queries_;
   for (const auto& b : boxes_) {
     if (segmentHitsBox(a_W, b_W, b.center - b.half, b.center + b.half)) return true;
@@ -170,12 +170,12 @@ bool AnalyticWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3
   return false;
 }
 
-double AnalyticWorld::sphereDistance(const Eigen::Vector3d& center_W, double radius_mm, int* obstacle) {
+double ObstacleWorld::sphereDistance(const Eigen::Vector3d& center_W, double radius_mm, int* obstacle) {
   ++queries_;
   return pointDistance(center_W, obstacle) - radius_mm;
 }
 
-bool AnalyticWorld::sphereFree(const Eigen::Vector3d& center_W, double radius_mm) {
+bool ObstacleWorld::sphereFree(const Eigen::Vector3d& center_W, double radius_mm) {
   ++queries_;
   return pointDistance(center_W, nullptr) > radius_mm;
 }

@@ -14,7 +14,7 @@ constexpr double kPreferredMm = 15.0;
 constexpr double kCheckSpacingMm = 0.5;  // the suite's own dense re-check
 
 struct Scene {
-  AnalyticWorld world;
+  ObstacleWorld world;
   Aabb bounds;
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
@@ -94,7 +94,7 @@ std::string describe(const Eigen::Vector3d& p) {
 
 // Least clearance over samples every kCheckSpacingMm; fails the test at the
 // first sample where the sphere touches an obstacle.
-double expectFreeDensely(AnalyticWorld& world, const std::vector<Eigen::Vector3d>& path) {
+double expectFreeDensely(ObstacleWorld& world, const std::vector<Eigen::Vector3d>& path) {
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t s = 1; s < path.size(); ++s) {
     const Eigen::Vector3d& a = path[s - 1];
@@ -155,7 +155,7 @@ std::string plannerBackendTestName(const ::testing::TestParamInfo<PlannerBackend
   return name.empty() ? "backend" + std::to_string(info.index) : name;
 }
 
-std::unique_ptr<PathPlanner> PlannerConformanceTest::makePlanner(const AnalyticWorld& world, const Aabb& bounds) const {
+std::unique_ptr<PathPlanner> PlannerConformanceTest::makePlanner(const ObstacleWorld& world, const Aabb& bounds) const {
   PluginOptions options;
   for (const auto& [key, value] : GetParam().options) options.set(key, value);
   PlannerSetup setup;

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "clearance_smoother.h"
-#include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/obstacle_world.h"
 #include "ompl_planner.h"
 #include "path_check.h"
 #include "scenes.h"
@@ -18,17 +18,17 @@
 namespace narrowgap::ompl_planner {
 namespace {
 
-using conformance::AnalyticWorld;
+using conformance::ObstacleWorld;
 
 // Least clearance over samples every 0.05 mm: the reference.
-double bruteMinClearance(AnalyticWorld& world, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
+double bruteMinClearance(ObstacleWorld& world, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.05)));
   double least = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= n; ++i) least = std::min(least, world.sphereDistance(a + (b - a) * (double(i) / n), radius));
   return least;
 }
 
-double bruteMinClearance(AnalyticWorld& world, const Polyline& path, double radius) {
+double bruteMinClearance(ObstacleWorld& world, const Polyline& path, double radius) {
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < path.size(); ++i)
     least = std::min(least, bruteMinClearance(world, path[i - 1], path[i], radius));
@@ -49,7 +49,7 @@ TEST(CheckMargin, KeepsTheTrueSphereFreeBetweenSamples) {
 TEST(CheckPath, CatchesAnEdgeClippedBetweenSamples) {
   // The box's edge along z at x = y = 0; a 1 mm chord, square to the edge's
   // bisector, passes 0.01 mm too close while both its ends are (barely) free.
-  AnalyticWorld world;
+  ObstacleWorld world;
   world.addBox({-50, -50, -50}, {0, 0, 50});
   const double r = 5.0;
   const Eigen::Vector3d bisector = Eigen::Vector3d(1, 1, 0).normalized();
@@ -74,7 +74,7 @@ TEST(CheckPath, CatchesAnEdgeClippedBetweenSamples) {
 }
 
 TEST(SegmentKeepsClearance, AgreesWithBruteForce) {
-  AnalyticWorld world;
+  ObstacleWorld world;
   PathRequest r = test::holeScene(world);
   SphereProbe probe(world, r.sphere_radius_mm, checkMargin(r.sphere_radius_mm, 1.0), r.bounds);
   std::mt19937 rng(42);
@@ -98,7 +98,7 @@ TEST(SegmentKeepsClearance, AgreesWithBruteForce) {
 }
 
 TEST(SmoothForClearance, PushesACornerHuggingPathOut) {
-  AnalyticWorld world;
+  ObstacleWorld world;
   const PathRequest r = test::corridorScene(world);
   SphereProbe probe(world, r.sphere_radius_mm, checkMargin(r.sphere_radius_mm, 1.0), r.bounds);
   // Round the inner corner (x = -30, y = 30) at about 2 mm clearance.
@@ -143,7 +143,7 @@ TEST(OmplPlanner, IgnoresOmplsGlobalRngState) {
     options.set("algorithm", algorithm);
     options.set("max_iterations", "200");
     OmplPlanner planner(PlannerSetup{}, options);
-    AnalyticWorld world;
+    ObstacleWorld world;
     PathRequest r = test::holeScene(world);
     r.seed = 9;
     const PathResult first = planner.plan(r, world);

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <thread>
 
-#include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/obstacle_world.h"
 #include "narrowgap/conformance/plugin_factory.h"
 #include "scenes.h"
 
@@ -21,7 +21,7 @@ extern char** environ;
 namespace narrowgap {
 namespace {
 
-using conformance::AnalyticWorld;
+using conformance::ObstacleWorld;
 
 PlannerFactory factory() { return conformance::plannerFactoryFromPlugin(NARROWGAP_PLANNER_OMPL_PLUGIN); }
 
@@ -43,7 +43,7 @@ std::string pathText(const PathResult& result) {
 }
 
 PathResult planHole(PathPlanner& planner, std::uint64_t seed) {
-  AnalyticWorld world;
+  ObstacleWorld world;
   PathRequest r = test::holeScene(world);
   r.seed = seed;
   return planner.plan(r, world);
@@ -104,7 +104,7 @@ TEST(OmplPlannerPlugin, RejectsBadValues) {
 
 TEST(OmplPlannerPlugin, TimeLimitOptionOverridesTheRequest) {
   auto planner = makePlanner({{"time_limit", "0.3"}});
-  AnalyticWorld world;
+  ObstacleWorld world;
   PathRequest r = test::holeScene(world, /*with_hole=*/false);
   r.time_limit_s = 60.0;
   const PathResult result = planner->plan(r, world);
@@ -115,7 +115,7 @@ TEST(OmplPlannerPlugin, TimeLimitOptionOverridesTheRequest) {
 
 TEST(OmplPlannerPlugin, DefaultDoesNotSpendItsTimeLimitOnAnEasyStudy) {
   auto planner = makePlanner();
-  AnalyticWorld world;
+  ObstacleWorld world;
   PathRequest r = test::corridorScene(world);
   r.time_limit_s = 30.0;
   const PathResult result = planner->plan(r, world);
@@ -125,7 +125,7 @@ TEST(OmplPlannerPlugin, DefaultDoesNotSpendItsTimeLimitOnAnEasyStudy) {
 
 TEST(OmplPlannerPlugin, ReturnsTheStraightSegmentWhenItKeepsTheClearance) {
   auto planner = makePlanner();
-  AnalyticWorld world;
+  ObstacleWorld world;
   world.addBox({-10, 140, -10}, {10, 160, 10});
   PathRequest r;
   r.bounds.min_mm = {-200, -200, -200};
@@ -140,7 +140,7 @@ TEST(OmplPlannerPlugin, ReturnsTheStraightSegmentWhenItKeepsTheClearance) {
 }
 
 TEST(OmplPlannerPlugin, SmoothingRaisesTheClearanceOfTheFeasiblePath) {
-  AnalyticWorld world;
+  ObstacleWorld world;
   const PathRequest r = test::corridorScene(world);
   auto raw = makePlanner({{"smooth_iterations", "0"}});
   auto smoothed = makePlanner();

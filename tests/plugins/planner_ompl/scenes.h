@@ -1,14 +1,14 @@
 // Scenes shared by the ompl planner's tests. Units: mm.
 #pragma once
 
-#include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/obstacle_world.h"
 #include "narrowgap/path_planner.h"
 
 namespace narrowgap::test {
 
 // A wall 20 mm thick across the bounds with a 12 mm square hole on the x axis
 // (or none), start and goal 200 mm to either side, off the axis.
-inline PathRequest holeScene(conformance::AnalyticWorld& world, bool with_hole = true) {
+inline PathRequest holeScene(conformance::ObstacleWorld& world, bool with_hole = true) {
   const double t = 10.0;
   const double h = 6.0;
   const double far = 200.0;
@@ -32,7 +32,7 @@ inline PathRequest holeScene(conformance::AnalyticWorld& world, bool with_hole =
 }
 
 // An L-shaped duct 60 mm square.
-inline PathRequest corridorScene(conformance::AnalyticWorld& world) {
+inline PathRequest corridorScene(conformance::ObstacleWorld& world) {
   world.addBox({-300, -300, -100}, {300, 300, -30});
   world.addBox({-300, -300, 30}, {300, 300, 100});
   world.addBox({-300, -100, -100}, {300, -30, 100});

@@ -14,7 +14,7 @@
 
 namespace narrowgap::conformance {
 
-class AnalyticWorld final : public CollisionWorld {
+class ObstacleWorld final : public CollisionWorld {
  public:
   // An axis-aligned box from its two opposite corners, mm.
   void addBox(const Eigen::Vector3d& min_W, const Eigen::Vector3d& max_W, std::string name = "box");

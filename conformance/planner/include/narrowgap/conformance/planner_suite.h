@@ -6,7 +6,7 @@
 //   INSTANTIATE_PLANNER_CONFORMANCE(Ompl, narrowgap::conformance::PlannerBackend{
 //       "ompl", narrowgap::conformance::plannerFactoryFromPlugin(PATH_TO_SO), {{"algorithm", "RRTstar"}}});
 //
-// The scenes are built from an AnalyticWorld (boxes, exact distances), so the
+// The scenes are built from an ObstacleWorld (boxes, exact distances), so the
 // suite depends on no collision plugin. Units: mm, seconds.
 #pragma once
 
@@ -18,7 +18,7 @@
 #include <ostream>
 #include <string>
 
-#include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/obstacle_world.h"
 #include "narrowgap/conformance/plugin_factory.h"
 #include "narrowgap/options.h"
 #include "narrowgap/path_planner.h"
@@ -43,7 +43,7 @@ std::string plannerBackendTestName(const ::testing::TestParamInfo<PlannerBackend
 
 class PlannerConformanceTest : public ::testing::TestWithParam<PlannerBackend> {
  protected:
-  std::unique_ptr<PathPlanner> makePlanner(const AnalyticWorld& world, const Aabb& bounds) const;
+  std::unique_ptr<PathPlanner> makePlanner(const ObstacleWorld& world, const Aabb& bounds) const;
 };
 
 // Referenced by the instantiation macro so that the linker keeps the suite's
