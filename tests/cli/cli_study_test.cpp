@@ -108,5 +108,53 @@ TEST(CliStudy, RunWritesToOutAndItsExitStatusMatchesTheResult) {
   EXPECT_EQ(result.at("study").get<std::string>(), "engine_bay_pipes");
 }
 
+TEST(CliStudy, CompareWritesTheTableCsvAndOmplLogForEveryStackAndSeed) {
+  ScratchDir dir;
+  const fs::path out = dir.path() / "comparison";
+  const CliResult r = runCli({"compare", defaultStudy().string(), "--stacks", "fcl/ceres/ompl,fcl/gradient/ompl",
+                              "--runs", "2", "--out", out.string(), "--set", "parameters.theta_step=15", "--set",
+                              "parameters.n1=4", "--set", "parameters.n2=40", "--set", "parameters.threads=2"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("fcl/gradient/ompl"));
+
+  std::ifstream json_in(out / "comparison.json");
+  ASSERT_TRUE(json_in.good()) << r.output;
+  const nlohmann::json table = nlohmann::json::parse(json_in);
+  ASSERT_EQ(table.at("stacks").size(), 2u);
+  ASSERT_EQ(table.at("runs").size(), 4u);
+  for (const auto& stack : table.at("stacks")) {
+    EXPECT_EQ(stack.at("runs").get<int>(), 2);
+    EXPECT_EQ(stack.at("successes").get<int>(), 2) << stack.dump() << "\n" << r.output;
+    EXPECT_GT(stack.at("time_s").at("median").get<double>(), 0.0);
+  }
+  for (const auto& run : table.at("runs")) {  // each run has its own result folder
+    const std::string folder = run.at("stack").get<std::string>();
+    const fs::path result = out / std::regex_replace(folder, std::regex("/"), "-") /
+                            ("seed" + std::to_string(run.at("seed").get<int>())) / "result.json";
+    EXPECT_TRUE(fs::exists(result)) << result;
+  }
+
+  std::ifstream csv(out / "comparison.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0], "stack,seed,status,time_s,insertion_depth,goal_clearance,min_clearance,reason");
+
+  // The OMPL benchmark log: each stack a planner with its two runs
+  // (the grammar itself is checked in planner_benchmark_log_test).
+  std::ifstream log_in(out / "comparison.log");
+  const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(log, HasSubstr("Experiment engine_bay_pipes\n"));
+  EXPECT_THAT(log, HasSubstr("2 runs per planner\n"));
+  EXPECT_THAT(log, HasSubstr("2 planners\nfcl/ceres/ompl\n"));
+  EXPECT_THAT(log, HasSubstr("\nfcl/gradient/ompl\n"));
+  EXPECT_TRUE(std::regex_search(log, std::regex("7 properties for each run\ntime REAL\nsolved BOOLEAN\n")));
+  const std::regex two_runs("\n2 runs\n");
+  EXPECT_EQ(std::distance(std::sregex_iterator(log.begin(), log.end(), two_runs), std::sregex_iterator()), 2);
+  for (const auto& entry : fs::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << "left behind: " << entry.path();
+  }
+}
+
 }  // namespace
 }  // namespace narrowgap::test

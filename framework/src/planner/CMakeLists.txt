@@ -1,4 +1,5 @@
 target_sources(narrowgap_framework PRIVATE
+  benchmark_log.cpp
   compare.cpp
   insertion_planner.cpp
   path_resampling.cpp

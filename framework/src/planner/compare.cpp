@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
+#include "benchmark_log.h"
 #include "narrowgap/error.h"
 #include "narrowgap/planner/study_runner.h"
 
@@ -50,15 +52,6 @@ Study withStack(const Study& study, const StackName& stack, std::uint64_t seed) 
   return s;
 }
 
-struct RunRow {
-  std::string stack;
-  std::uint64_t seed = 0;
-  std::string status;
-  std::string reason;
-  double time_s = 0.0;
-  std::optional<double> depth, goal_clearance, min_clearance;
-};
-
 std::optional<double> number(const json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? std::optional<double>(j[key].get<double>()) : std::nullopt;
 }
@@ -85,6 +78,27 @@ std::string cell(const json& stats, int precision) {
   return s.str();
 }
 
+// Written beside and renamed over, so that no reader sees half a file.
+void writeAtomically(const std::filesystem::path& file, const std::string& text) {
+  std::filesystem::path partial = file;
+  partial += ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + partial.string());
+  }
+  std::filesystem::rename(partial, file);
+}
+
+std::string isoTimeNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::ostringstream s;
+  s << std::put_time(&utc, "%Y-%m-%dT%H:%M:%S");
+  return s.str();
+}
+
 }  // namespace
 
 void compareStacks(const Study& study, const PluginRegistry& registry, const CompareSettings& settings) {
@@ -101,7 +115,11 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
   }
   std::ostream* log = settings.quiet ? nullptr : settings.log;
 
-  std::vector<RunRow> rows;
+  const auto started = std::chrono::steady_clock::now();
+  const std::string started_at = isoTimeNow();
+  std::vector<std::string> labels;
+  for (const StackName& stack : stacks) labels.push_back(stack.label());
+  std::vector<StackRun> rows;
   json table = json::array();
   for (const StackName& stack : stacks) {
     std::vector<double> times, depths, goal_clearances, min_clearances;
@@ -112,7 +130,7 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
       RunSettings run;
       run.output_dir = settings.output_dir / stack.folder() / ("seed" + std::to_string(seed));
       run.quiet = true;
-      RunRow row{stack.label(), seed, "error", "", 0.0, {}, {}, {}};
+      StackRun row{stack.label(), seed, "error", "", 0.0, {}, {}, {}};
       const auto start = std::chrono::steady_clock::now();
       try {
         runStudy(s, registry, run);
@@ -120,9 +138,9 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
         const json result = json::parse(in);
         row.status = result.value("status", "error");
         row.reason = result.value("reason", "");
-        row.depth = number(result, "insertion_depth");
-        row.goal_clearance = number(result, "goal_clearance");
-        row.min_clearance = number(result, "min_signed_distance");
+        row.depth_mm = number(result, "insertion_depth");
+        row.goal_clearance_mm = number(result, "goal_clearance");
+        row.min_clearance_mm = number(result, "min_signed_distance");
       } catch (const InputError&) {
         throw;
       } catch (const std::exception& e) {
@@ -133,9 +151,9 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
       times.push_back(row.time_s);
       if (row.status == "success") {
         ++successes;
-        if (row.depth) depths.push_back(*row.depth);
-        if (row.goal_clearance) goal_clearances.push_back(*row.goal_clearance);
-        if (row.min_clearance) min_clearances.push_back(*row.min_clearance);
+        if (row.depth_mm) depths.push_back(*row.depth_mm);
+        if (row.goal_clearance_mm) goal_clearances.push_back(*row.goal_clearance_mm);
+        if (row.min_clearance_mm) min_clearances.push_back(*row.min_clearance_mm);
       }
       rows.push_back(row);
     }
@@ -154,23 +172,35 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
   std::ostringstream csv;
   csv << "stack,seed,status,time_s,insertion_depth,goal_clearance,min_clearance,reason\n";
   const auto opt = [](const std::optional<double>& v) { return v ? std::to_string(*v) : std::string(); };
-  for (const RunRow& r : rows) {
+  for (const StackRun& r : rows) {
     runs.push_back({{"stack", r.stack},
                     {"seed", r.seed},
                     {"status", r.status},
                     {"reason", r.reason},
                     {"time_s", r.time_s},
-                    {"insertion_depth", r.depth ? json(*r.depth) : json(nullptr)},
-                    {"goal_clearance", r.goal_clearance ? json(*r.goal_clearance) : json(nullptr)},
-                    {"min_clearance", r.min_clearance ? json(*r.min_clearance) : json(nullptr)}});
+                    {"insertion_depth", r.depth_mm ? json(*r.depth_mm) : json(nullptr)},
+                    {"goal_clearance", r.goal_clearance_mm ? json(*r.goal_clearance_mm) : json(nullptr)},
+                    {"min_clearance", r.min_clearance_mm ? json(*r.min_clearance_mm) : json(nullptr)}});
     std::string reason = r.reason;
     std::replace(reason.begin(), reason.end(), '"', '\'');
-    csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth) << ','
-        << opt(r.goal_clearance) << ',' << opt(r.min_clearance) << ",\"" << reason << "\"\n";
+    csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth_mm) << ','
+        << opt(r.goal_clearance_mm) << ',' << opt(r.min_clearance_mm) << ",\"" << reason << "\"\n";
   }
-  std::ofstream(settings.output_dir / "comparison.json") << json{{"study", study.name}, {"stacks", table}, {"runs", runs}}.dump(2)
-                                                         << "\n";
-  std::ofstream(settings.output_dir / "comparison.csv") << csv.str();
+  BenchmarkExperiment experiment;
+  experiment.name = study.name;
+  experiment.start_time = started_at;
+  experiment.seed = study.parameters.seed;
+  experiment.runs_per_stack = settings.runs;
+  experiment.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  experiment.setup = "study " + study.name + " (" + study.file.string() + ")\nstacks";
+  for (const StackName& stack : stacks) experiment.setup += " " + stack.label();
+  std::ostringstream benchmark_log;
+  writeOmplBenchmarkLog(benchmark_log, experiment, labels, rows);
+
+  writeAtomically(settings.output_dir / "comparison.json",
+                  json{{"study", study.name}, {"stacks", table}, {"runs", runs}}.dump(2) + "\n");
+  writeAtomically(settings.output_dir / "comparison.csv", csv.str());
+  writeAtomically(settings.output_dir / "comparison.log", benchmark_log.str());
 
   if (log) {
     std::ostringstream out;
@@ -182,7 +212,8 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
           << cell(t["time_s"], 3) << std::setw(26) << cell(t["insertion_depth"], 1) << std::setw(26)
           << cell(t["goal_clearance"], 2) << cell(t["min_clearance"], 2) << "\n";
     }
-    *log << out.str() << "table: " << (settings.output_dir / "comparison.json").string() << ", comparison.csv\n";
+    *log << out.str() << "table: " << (settings.output_dir / "comparison.json").string()
+         << ", comparison.csv; OMPL benchmark log: comparison.log\n";
   }
 }
 
