@@ -144,21 +144,47 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
               0.0, 1e-3);
 }
 
-class ShippedStudy : public ::testing::TestWithParam<std::string> {};
+// Every shipped study on every stack of collision and IK backends (the planner
+// is ompl throughout): each must plan a valid motion at the reduced parameters.
+struct StudyOnStack {
+  std::string study, collision, ik;
+};
+
+void PrintTo(const StudyOnStack& p, std::ostream* os) { *os << p.study << " on " << p.collision << "/" << p.ik << "/ompl"; }
+
+std::vector<StudyOnStack> everyStudyOnEveryStack() {
+  std::vector<StudyOnStack> out;
+  for (const char* study : {"engine_bay_pipes", "compression_fitting", "headlight_bulb"}) {
+    for (const char* collision : {"fcl"}) {
+      for (const char* ik : {"ceres", "gradient"}) out.push_back({study, collision, ik});
+    }
+  }
+  return out;
+}
+
+class ShippedStudy : public ::testing::TestWithParam<StudyOnStack> {};
 
 TEST_P(ShippedStudy, PlansAValidMotionIntoTheGap) {
-  const fs::path file = kSource / "configs" / "studies" / (GetParam() + ".yaml");
-  const StudyOutput run = runStudyFile(file, kReduced, GetParam());
+  const StudyOnStack& p = GetParam();
+  const fs::path file = kSource / "configs" / "studies" / (p.study + ".yaml");
+  auto overrides = kReduced;
+  overrides.push_back("stack.collision.plugin=" + p.collision);
+  overrides.push_back("stack.ik.plugin=" + p.ik);
+  const StudyOutput run = runStudyFile(file, overrides, p.study + "-" + p.collision + "-" + p.ik);
   ASSERT_EQ(run.result["status"], "success") << run.result.value("reason", "");
   EXPECT_EQ(run.outcome.status, RunStatus::kSuccess);
   EXPECT_TRUE(run.result["success"].get<bool>());
   EXPECT_TRUE(run.result["inside_gap"].get<bool>());
   EXPECT_GT(run.result["min_signed_distance"].get<double>(), 0.0);
+  EXPECT_EQ(run.result["stack"]["collision"]["name"], p.collision);
+  EXPECT_EQ(run.result["stack"]["ik"]["name"], p.ik);
   expectValidMotion(file, run);
 }
 
-INSTANTIATE_TEST_SUITE_P(Configs, ShippedStudy,
-                         ::testing::Values("engine_bay_pipes", "compression_fitting", "headlight_bulb"));
+INSTANTIATE_TEST_SUITE_P(Configs, ShippedStudy, ::testing::ValuesIn(everyStudyOnEveryStack()),
+                         [](const ::testing::TestParamInfo<StudyOnStack>& info) {
+                           return info.param.study + "_" + info.param.collision + "_" + info.param.ik;
+                         });
 
 TEST(StudyRun, SameSeedSameResultWhateverTheThreadCount) {
   const fs::path file = kSource / "configs" / "studies" / "engine_bay_pipes.yaml";
