@@ -229,9 +229,10 @@ Trunk buildTrunk(Assembler& as, const Dimensions& d) {
   // overall width the body's breadth at that level (hips 0.191 H [D&C]). The
   // chest capsules stay narrower than the shoulders so that the hanging upper
   // arms clear them.
+  // Every argument is a fraction of H.
   const auto lateral = [&](int link, double z, double x, double half_breadth, double radius) {
     const double half_core = half_breadth - radius;
-    as.capsule(link, radius, {x * H, -half_core * H, z * H}, {x * H, half_core * H, z * H});
+    as.capsule(link, radius * H, {x * H, -half_core * H, z * H}, {x * H, half_core * H, z * H});
   };
   lateral(pelvis, 0.545, -0.005, 0.5 * anth::kHipWidth, 0.068);
   lateral(abdomen, 0.655, 0.0, 0.085, 0.063);

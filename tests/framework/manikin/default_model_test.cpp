@@ -140,6 +140,26 @@ TEST_P(DefaultModel, ShapesAreSweptSpheresOfModestCount) {
   }
 }
 
+// The trunk at human size: each level's capsule as deep as the body
+// (diameter about 0.12-0.14 H) and, end to end, as broad as hips or chest.
+TEST_P(DefaultModel, TrunkShapesHaveTheBodysDepthAndBreadth) {
+  int trunk_shapes = 0;
+  for (const BodyShape& s : m().body.shapes) {
+    if (s.link_name != "Pelvis" && s.link_name != "Abdomen" && s.link_name != "Thorax") continue;
+    ++trunk_shapes;
+    const double depth = 2.0 * s.shape.radius_mm;
+    EXPECT_GT(depth, 0.10 * H_) << s.link_name;
+    EXPECT_LT(depth, 0.16 * H_) << s.link_name;
+    const double breadth = s.shape.length_mm + depth;
+    EXPECT_GT(breadth, 0.15 * H_) << s.link_name;
+    EXPECT_LT(breadth, 0.21 * H_) << s.link_name;
+    if (s.link_name == "Pelvis") {
+      EXPECT_NEAR(breadth, 0.191 * H_, 0.005 * H_) << "hip breadth [D&C]";
+    }
+  }
+  EXPECT_EQ(trunk_shapes, 4);
+}
+
 TEST_P(DefaultModel, SelfPairsSkipNeighboursAndAreApartStanding) {
   const ManikinModel& model = m();
   ASSERT_FALSE(model.body.self_pairs.empty());
