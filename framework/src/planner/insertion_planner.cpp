@@ -157,6 +157,10 @@ class AngleSearch {
     } else {
       out.report.note = "no shifted insertion segment passed the line-segment test in " +
                         std::to_string(out.report.attempts) + " attempts";
+      if (out.report.blocked_p_T > 0) {
+        out.report.note += "; at " + std::to_string(out.report.blocked_p_T) +
+                           " waypoint(s) p_T the fingers' own lines to p_N already hit an obstacle";
+      }
     }
     return finish(out, queries_before);
   }
@@ -175,6 +179,16 @@ class AngleSearch {
         evaluator_.framePosition(q_T, hand_.index_tip) - best.p_T, Eigen::Vector3d::Zero(),
         evaluator_.framePosition(q_T, hand_.ring_tip) - best.p_T};
     const Eigen::Matrix3d R_hold = X_W_EF.linear();
+    // Every sweep starts on the fingers' own lines p_T + v -> p_N + v, the
+    // same for every attempt: tested once here. If one hits, no shift can
+    // give a valid sample at this p_T.
+    for (const Eigen::Vector3d& vf : v) {
+      ++counters_.segment_tests;
+      if (evaluator_.world().segmentHits(best.p_T + vf, p_N + vf)) {
+        ++out.report.blocked_p_T;
+        return;
+      }
+    }
     for (int i = 0; i < params_.n1; ++i) {
       // Fig. 4, lines 17-22: up to n2 attempts at a valid sample.
       auto start = Clock::now();
@@ -244,9 +258,11 @@ class AngleSearch {
     const Eigen::Vector3d shift = epsilon - epsilon.dot(n) * n;
     const Eigen::Vector3d p_TS = p_T + shift;
     const Eigen::Vector3d p_NS = p_N + shift;
-    for (const Eigen::Vector3d& vf : v) {
-      for (int k = 0; k <= kSweepSteps; ++k) {
-        const double t = static_cast<double>(k) / kSweepSteps;
+    // The unshifted lines (t = 0) were tested by the caller. The fully
+    // shifted ones go first: most rejections happen there.
+    for (int k = kSweepSteps; k >= 1; --k) {
+      const double t = static_cast<double>(k) / kSweepSteps;
+      for (const Eigen::Vector3d& vf : v) {
         ++counters_.segment_tests;
         if (evaluator_.world().segmentHits(p_T + vf + t * shift, p_N + vf + t * shift)) return std::nullopt;
       }
@@ -298,9 +314,10 @@ class AngleSearch {
   Counters counters_;
 };
 
-// Dense check of a motion: the least signed distance at every configuration
-// and between consecutive ones, and the index of the first configuration
-// that is in collision or reached through a collision (size() if none).
+// Dense check of a motion, up to its first configuration that is in
+// collision or reached through a collision (first_bad; size() if none): the
+// least signed distance over the part before it, at every configuration and
+// between consecutive ones.
 struct DenseCheck {
   double min_distance_mm = std::numeric_limits<double>::infinity();
   std::size_t first_bad = 0;
@@ -311,12 +328,16 @@ DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& m
   out.first_bad = motion.size();
   for (std::size_t k = 0; k < motion.size(); ++k) {
     double d = eval.signedDistance(motion[k]).distance_mm;
-    if (k > 0) {
+    if (k > 0 && d > 0.0) {
       const int substeps = eval.substepsFor(motion[k - 1], motion[k], kDenseStepMm);
       d = std::min(d, eval.interpolatedDistance(motion[k - 1], motion[k], substeps));
     }
+    if (d <= 0.0) {
+      out.first_bad = k;
+      if (k == 0) out.min_distance_mm = d;
+      break;
+    }
     out.min_distance_mm = std::min(out.min_distance_mm, d);
-    if (d <= 0.0 && out.first_bad == motion.size()) out.first_bad = k;
   }
   return out;
 }
@@ -341,6 +362,9 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   m.configurations.insert(m.configurations.end(), c.insertion.begin(), c.insertion.end());
   const DenseCheck check = denseCheck(eval, m.configurations);
   m.configurations.resize(std::max<std::size_t>(check.first_bad, 1));
+  // What is appended from here on is checked as densely before it is kept,
+  // so the motion's least distance is kept up to date rather than re-checked.
+  double least = check.min_distance_mm;
 
   Eigen::VectorXd q = m.configurations.back();
   Eigen::Vector3d tip = eval.framePosition(q, hand.end_effector);
@@ -352,15 +376,19 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
     const Eigen::Vector3d target = tip + std::min(step, remaining.norm()) * remaining.normalized();
     const Eigen::VectorXd q_new = search.predictManikinConfig(q, target, c.theta_rad, true, nullptr);
     const Eigen::Vector3d tip_new = eval.framePosition(q_new, hand.end_effector);
-    bool ok = (tip_new - tip).dot(direction) > 0.1 && eval.signedDistance(q_new).distance_mm > 0.0;
-    if (ok) {
-      const int substeps = eval.substepsFor(q, q_new, kDenseStepMm);
-      ok = eval.interpolatedDistance(q, q_new, substeps) > 0.0;
+    // Progress is toward p_N itself, not only along the insertion: a shifted
+    // sample (p_NS) may end beside p_N, and the drag must be able to bring the
+    // fingertip back sideways.
+    double d_new = -1.0;
+    if ((p_N - tip_new).norm() < remaining.norm() - 0.1) {
+      d_new = eval.signedDistance(q_new).distance_mm;
+      if (d_new > 0.0) d_new = std::min(d_new, eval.interpolatedDistance(q, q_new, eval.substepsFor(q, q_new, kDenseStepMm)));
     }
-    if (!ok) {
+    if (d_new <= 0.0) {
       step *= 0.5;
       continue;
     }
+    least = std::min(least, d_new);
     m.configurations.push_back(q_new);
     q = q_new;
     tip = tip_new;
@@ -368,18 +396,23 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   }
   // (1) the clearance: settle at the reached fingertip position with the
   // repulsive potential on, kept when it adds clearance.
-  const double before = eval.signedDistance(q).distance_mm;
+  double goal_clearance = eval.signedDistance(q).distance_mm;
   const Eigen::VectorXd q_settled = search.predictManikinConfig(q, tip, c.theta_rad, true, nullptr);
-  if ((eval.framePosition(q_settled, hand.end_effector) - tip).norm() < 0.5 &&
-      eval.signedDistance(q_settled).distance_mm > before &&
-      eval.interpolatedDistance(q, q_settled, eval.substepsFor(q, q_settled, kDenseStepMm)) > 0.0) {
-    m.configurations.push_back(q_settled);
+  if ((eval.framePosition(q_settled, hand.end_effector) - tip).norm() < 0.5) {
+    const double d_settled = eval.signedDistance(q_settled).distance_mm;
+    if (d_settled > goal_clearance) {
+      const double d_between = eval.interpolatedDistance(q, q_settled, eval.substepsFor(q, q_settled, kDenseStepMm));
+      if (d_between > 0.0) {
+        m.configurations.push_back(q_settled);
+        least = std::min({least, d_settled, d_between});
+        goal_clearance = d_settled;
+      }
+    }
   }
 
-  const DenseCheck final_check = denseCheck(eval, m.configurations);
-  m.collision_free = final_check.first_bad == m.configurations.size();
-  m.min_signed_distance_mm = final_check.min_distance_mm;
-  m.goal_clearance_mm = eval.signedDistance(m.configurations.back()).distance_mm;
+  m.collision_free = check.first_bad > 0;  // the kept prefix is free, and so is all that was appended
+  m.min_signed_distance_mm = least;
+  m.goal_clearance_mm = goal_clearance;
   const Eigen::Vector3d p_final = eval.framePosition(m.configurations.back(), hand.end_effector);
   m.insertion_depth_mm = (p_final - c.p_T).dot(direction);
   const auto& gap = in.study->task.gap;

@@ -33,7 +33,8 @@ struct AngleReport {
   bool visible = false;       // some waypoint p_T sees p_N
   int p_T_index = -1;         // index of p_T among the waypoints
   int valid_samples = 0;      // samples that passed the line-segment test (<= n1)
-  int attempts = 0;           // samples drawn (<= n1 * n2)
+  int attempts = 0;           // samples drawn (<= n1 * n2 per p_T tried)
+  int blocked_p_T = 0;        // p_T tried at which the fingers' own lines to p_N hit an obstacle
   std::optional<double> neg_dist_sum;  // of the best sample at this angle, mm
   std::string note;           // why nothing was evaluated, if so
 };
