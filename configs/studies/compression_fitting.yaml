@@ -109,7 +109,7 @@ task:
 
 stack:
   collision: {plugin: fcl}
-  ik: {plugin: ceres}
+  ik: {plugin: gradient}
   planner: {plugin: ompl}
 
 parameters:                 # the paper's values (it searched -90..90 here too, Table 1)

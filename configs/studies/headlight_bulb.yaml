@@ -24,7 +24,7 @@ task:
 
 stack:
   collision: {plugin: fcl}
-  ik: {plugin: ceres}
+  ik: {plugin: gradient}
   planner: {plugin: ompl}
 
 parameters:                 # the paper's values
