@@ -13,7 +13,7 @@
 #include "narrowgap/error.h"
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
-#include "rpy.h"
+#include "narrowgap/scene/rpy.h"
 #include "yaml_reader.h"
 
 namespace narrowgap {
@@ -169,7 +169,7 @@ class ManikinFileReader {
     r_.expectMap(n, key, {"xyz", "rpy"});
     if (has(n, "xyz")) X.translation() = r_.vector3(n["xyz"], childKey(key, "xyz"), "a position [x, y, z] in mm");
     if (has(n, "rpy")) {
-      X.linear() = manikin_detail::rotationFromRpyDeg(
+      X.linear() = rotationFromRpyDeg(
           r_.vector3(n["rpy"], childKey(key, "rpy"), "angles [roll, pitch, yaw] in degrees"));
     }
     return X;

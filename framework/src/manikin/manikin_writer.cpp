@@ -8,7 +8,7 @@
 
 #include "body_setup.h"
 #include "narrowgap/manikin/manikin_file.h"
-#include "rpy.h"
+#include "narrowgap/scene/rpy.h"
 #include "yaml_reader.h"
 
 namespace narrowgap {
@@ -35,7 +35,7 @@ std::string vec(const Eigen::Vector3d& v) {
 
 std::string origin(const Eigen::Isometry3d& X) {
   std::string out = "{xyz: " + vec(X.translation());
-  if (!X.linear().isIdentity(1e-15)) out += ", rpy: " + vec(manikin_detail::rpyDegFromRotation(X.linear()));
+  if (!X.linear().isIdentity(1e-15)) out += ", rpy: " + vec(rpyDegFromRotation(X.linear()));
   return out + "}";
 }
 
