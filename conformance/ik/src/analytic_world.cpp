@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "narrowgap/closest_points.h"
+
 namespace narrowgap::conformance {
 namespace {
 
@@ -21,44 +23,15 @@ Eigen::Vector3d unitOr(const Eigen::Vector3d& v, const Eigen::Vector3d& fallback
 
 }  // namespace
 
-double closestPointsSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                             const Eigen::Vector3d& q1, Eigen::Vector3d& on_p, Eigen::Vector3d& on_q) {
-  constexpr double kEps = 1e-12;
-  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a <= kEps && e <= kEps) {
-    s = t = 0.0;
-  } else if (a <= kEps) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= kEps) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > kEps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  on_p = p0 + s * d1;
-  on_q = q0 + t * d2;
-  return (on_p - on_q).norm();
-}
-
 ShapeDistance sweptSphereDistance(const Shape& a, const Eigen::Isometry3d& X_WA, const Shape& b,
                                   const Eigen::Isometry3d& X_WB) {
-  Eigen::Vector3d a0, a1, b0, b1, pa, pb;
+  Eigen::Vector3d a0, a1, b0, b1;
   segmentOf(a, X_WA, a0, a1);
   segmentOf(b, X_WB, b0, b1);
-  const double centre_distance = closestPointsSegments(a0, a1, b0, b1, pa, pb);
+  const SegmentClosestPoints closest = closestPointsOfSegments(a0, a1, b0, b1);
+  const Eigen::Vector3d& pa = closest.on_a;
+  const Eigen::Vector3d& pb = closest.on_b;
+  const double centre_distance = std::sqrt(closest.distance_sq);
   ShapeDistance out;
   out.normal_W = unitOr(pa - pb, Eigen::Vector3d::UnitZ());
   out.distance_mm = centre_distance - a.radius_mm - b.radius_mm;
@@ -176,9 +149,8 @@ void AnalyticWorld::selfDistances(double max_distance_mm, std::vector<ShapeDista
 }
 
 bool AnalyticWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
-  Eigen::Vector3d on_segment, on_centre;
   for (const SphereObstacle& o : obstacles_) {
-    if (closestPointsSegments(a_W, b_W, o.center_W, o.center_W, on_segment, on_centre) <= o.radius_mm) return true;
+    if (closestPointsOfSegments(a_W, b_W, o.center_W, o.center_W).distance_sq <= o.radius_mm * o.radius_mm) return true;
   }
   return false;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "narrowgap/closest_points.h"
+
 namespace narrowgap::conformance {
 namespace {
 
@@ -19,42 +21,6 @@ double closestParameter(const Eigen::Vector3d& p, const Eigen::Vector3d& a, cons
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   return len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-}
-
-// Distance between the segments [p0, p1] and [q0, q1] (Ericson, Real-Time Collision Detection 5.1.9).
-double segmentSegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                              const Eigen::Vector3d& q1) {
-  const Eigen::Vector3d d1 = p1 - p0;
-  const Eigen::Vector3d d2 = q1 - q0;
-  const Eigen::Vector3d r = p0 - q0;
-  const double a = d1.squaredNorm();
-  const double e = d2.squaredNorm();
-  const double f = d2.dot(r);
-  double s = 0.0;
-  double t = 0.0;
-  constexpr double kEps = 1e-12;
-  if (a <= kEps && e <= kEps) return r.norm();
-  if (a <= kEps) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= kEps) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = a * e - b * b;
-      s = denom > kEps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p0 + d1 * s) - (q0 + d2 * t)).norm();
 }
 
 // Slab test of the closed segment [a, b] against an axis-aligned box.
@@ -165,7 +131,7 @@ bool ObstacleWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3
     if (segmentHitsBox(a_W, b_W, b.center - b.half, b.center + b.half)) return true;
   }
   for (const auto& c : capsules_) {
-    if (segmentSegmentDistance(a_W, b_W, c.p0, c.p1) <= c.radius) return true;
+    if (closestPointsOfSegments(a_W, b_W, c.p0, c.p1).distance_sq <= c.radius * c.radius) return true;
   }
   return false;
 }

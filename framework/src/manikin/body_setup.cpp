@@ -3,45 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "narrowgap/closest_points.h"
 #include "narrowgap/manikin/kinematics.h"
 
 namespace narrowgap::manikin_detail {
-
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                       const Eigen::Vector3d& q1) {
-  // Closest points of two segments (Ericson, Real-Time Collision Detection, 5.1.9).
-  constexpr double kTiny = 1e-12;
-  const Eigen::Vector3d d1 = p1 - p0;
-  const Eigen::Vector3d d2 = q1 - q0;
-  const Eigen::Vector3d r = p0 - q0;
-  const double a = d1.squaredNorm();
-  const double e = d2.squaredNorm();
-  const double f = d2.dot(r);
-  double s = 0.0;
-  double t = 0.0;
-  if (a <= kTiny && e <= kTiny) return r.norm();
-  if (a <= kTiny) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= kTiny) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = a * e - b * b;
-      s = denom > kTiny * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p0 + s * d1) - (q0 + t * d2)).norm();
-}
 
 std::pair<Eigen::Vector3d, Eigen::Vector3d> coreSegment(const Shape& shape, const Eigen::Isometry3d& X_WS) {
   const double half = shape.type == ShapeType::kCapsule ? 0.5 * shape.length_mm : 0.0;
@@ -52,7 +17,7 @@ double sweptSphereDistance(const Shape& a, const Eigen::Isometry3d& X_WA, const 
                            const Eigen::Isometry3d& X_WB) {
   const auto [a0, a1] = coreSegment(a, X_WA);
   const auto [b0, b1] = coreSegment(b, X_WB);
-  return segmentDistance(a0, a1, b0, b1) - a.radius_mm - b.radius_mm;
+  return std::sqrt(closestPointsOfSegments(a0, a1, b0, b1).distance_sq) - a.radius_mm - b.radius_mm;
 }
 
 int nearestShapedAncestor(const ManikinModel& model, int link) {

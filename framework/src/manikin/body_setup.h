@@ -20,10 +20,6 @@ namespace narrowgap::manikin_detail {
 // starts in contact would read as a self-collision before anything moves.
 inline constexpr double kSelfPairMarginMm = 10.0;
 
-// Distance (mm) between the segments [p0, p1] and [q0, q1].
-double segmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                       const Eigen::Vector3d& q1);
-
 // The core segment of a sphere (both ends at its centre) or capsule, in W.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> coreSegment(const Shape& shape, const Eigen::Isometry3d& X_WS);
 

@@ -20,45 +20,6 @@ double closestSegmentParameter(const Vec3& p, const Vec3& a, const Vec3& b) {
 }
 
 // Ericson, Real-Time Collision Detection, 5.1.9.
-SegmentPair closestSegmentSegment(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2) {
-  const Vec3 d1 = q1 - p1;
-  const Vec3 d2 = q2 - p2;
-  const Vec3 r = p1 - p2;
-  const double a = d1.squaredNorm();
-  const double e = d2.squaredNorm();
-  const double f = d2.dot(r);
-  SegmentPair out;
-  if (a <= 0.0 && e <= 0.0) {
-    out.s = out.t = 0.0;
-  } else if (a <= 0.0) {
-    out.s = 0.0;
-    out.t = clamp01(f / e);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 0.0) {
-      out.t = 0.0;
-      out.s = clamp01(-c / a);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = a * e - b * b;
-      // Parallel segments (denom ~ 0): any s is as good; take 0 and fix t.
-      out.s = denom > 1e-14 * a * e ? clamp01((b * f - c * e) / denom) : 0.0;
-      out.t = (b * out.s + f) / e;
-      if (out.t < 0.0) {
-        out.t = 0.0;
-        out.s = clamp01(-c / a);
-      } else if (out.t > 1.0) {
-        out.t = 1.0;
-        out.s = clamp01((b - c) / a);
-      }
-    }
-  }
-  out.c1 = p1 + out.s * d1;
-  out.c2 = p2 + out.t * d2;
-  out.distance_sq = (out.c1 - out.c2).squaredNorm();
-  return out;
-}
-
 // Ericson, Real-Time Collision Detection, 5.1.5.
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleFeature* feature) {
   TriangleFeature unused;
@@ -144,8 +105,8 @@ SegmentTriangle closestSegmentTriangle(const Vec3& s0, const Vec3& s1, const Vec
   consider(s1, closestPointOnTriangle(s1, a, b, c), 1.0);
   const Vec3* edges[3][2] = {{&a, &b}, {&b, &c}, {&c, &a}};
   for (const auto& e : edges) {
-    const SegmentPair sp = closestSegmentSegment(s0, s1, *e[0], *e[1]);
-    consider(sp.c1, sp.c2, sp.s);
+    const SegmentClosestPoints sp = closestPointsOfSegments(s0, s1, *e[0], *e[1]);
+    consider(sp.on_a, sp.on_b, sp.s);
   }
   return best;
 }

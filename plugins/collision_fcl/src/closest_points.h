@@ -7,6 +7,8 @@
 #pragma once
 
 #include <Eigen/Core>
+
+#include "narrowgap/closest_points.h"
 #include <Eigen/Geometry>
 
 namespace narrowgap::fcl_backend {
@@ -24,16 +26,6 @@ struct SurfacePoint {
 
 // Parameter in [0, 1] of the point of [a, b] closest to p.
 double closestSegmentParameter(const Vec3& p, const Vec3& a, const Vec3& b);
-
-// Closest points of segments [p1, q1] and [p2, q2]: s, t in [0, 1] and the points.
-struct SegmentPair {
-  double s = 0.0;
-  double t = 0.0;
-  Vec3 c1 = Vec3::Zero();
-  Vec3 c2 = Vec3::Zero();
-  double distance_sq = 0.0;
-};
-SegmentPair closestSegmentSegment(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2);
 
 // The feature of a triangle a closest point lies on.
 enum class TriangleFeature { kFace, kVertexA, kVertexB, kVertexC, kEdgeAB, kEdgeBC, kEdgeCA };

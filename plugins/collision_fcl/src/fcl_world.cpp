@@ -57,11 +57,11 @@ ShapeDistance fromAxis(double phi, const Vec3& p_axis, const Vec3& q, const Vec3
 }
 
 ShapeDistance axisVsAxis(const Vec3& a1, const Vec3& b1, double r1, const Vec3& a2, const Vec3& b2, double r2) {
-  const SegmentPair sp = closestSegmentSegment(a1, b1, a2, b2);
-  const Vec3 diff = sp.c1 - sp.c2;
+  const SegmentClosestPoints sp = closestPointsOfSegments(a1, b1, a2, b2);
+  const Vec3 diff = sp.on_a - sp.on_b;
   const double d = diff.norm();
   const Vec3 n = d > 0.0 ? Vec3(diff / d) : separatingDirection(a1, b1, a2, b2);
-  return fromAxis(d - r2, sp.c1, sp.c2 + r2 * n, n, r1);
+  return fromAxis(d - r2, sp.on_a, sp.on_b + r2 * n, n, r1);
 }
 
 // Axis against a solid convex primitive given by its signed distance in its frame P.
@@ -575,7 +575,7 @@ bool FclWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_
     switch (ob.type) {
       case ShapeType::kSphere:
       case ShapeType::kCapsule:
-        hit = closestSegmentSegment(a_W, b_W, ob.p_W_a, ob.p_W_b).distance_sq <=
+        hit = closestPointsOfSegments(a_W, b_W, ob.p_W_a, ob.p_W_b).distance_sq <=
               (ob.radius_mm + kTouch_mm) * (ob.radius_mm + kTouch_mm);
         break;
       case ShapeType::kBox:

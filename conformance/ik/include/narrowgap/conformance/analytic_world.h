@@ -21,11 +21,6 @@ struct SphereObstacle {
   double radius_mm = 0.0;
 };
 
-// Closest points of segments [p0, p1] and [q0, q1] (Ericson, Real-Time
-// Collision Detection, 5.1.9); returns the distance between them.
-double closestPointsSegments(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,
-                             const Eigen::Vector3d& q1, Eigen::Vector3d& on_p, Eigen::Vector3d& on_q);
-
 // Signed distance between two body shapes (spheres or capsules) at poses X_WA,
 // X_WB, with witness points and the normal that separates A from B.
 ShapeDistance sweptSphereDistance(const Shape& a, const Eigen::Isometry3d& X_WA, const Shape& b,
