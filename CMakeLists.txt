@@ -35,10 +35,14 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The conformance suites are GoogleTest libraries, built and installed
+# whenever GoogleTest is found; the tests need it.
 if(NARROWGAP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
+else()
+  find_package(GTest QUIET)
 endif()
 
 add_subdirectory(interfaces)
@@ -51,3 +55,6 @@ endif()
 if(NARROWGAP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# find_package(narrowgap) and narrowgap.pc for the install tree.
+include(NarrowgapPackage)

@@ -5,6 +5,7 @@ add_library(narrowgap_framework SHARED)
 add_library(narrowgap::framework ALIAS narrowgap_framework)
 set_target_properties(narrowgap_framework PROPERTIES
   OUTPUT_NAME narrowgap_framework
+  EXPORT_NAME framework
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
 target_include_directories(narrowgap_framework PUBLIC

@@ -1,9 +1,6 @@
 # The collision conformance suite: library narrowgap_conformance_collision (alias narrowgap::conformance_collision).
 # A backend's test links it and instantiates the suite with one line (see collision_suite.h).
 if(NOT TARGET GTest::gtest)
-  find_package(GTest QUIET)
-endif()
-if(NOT TARGET GTest::gtest)
   return()
 endif()
 add_library(narrowgap_conformance_collision STATIC
@@ -15,9 +12,13 @@ add_library(narrowgap_conformance_collision STATIC
 add_library(narrowgap::conformance_collision ALIAS narrowgap_conformance_collision)
 target_include_directories(narrowgap_conformance_collision PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/narrowgap_conformance_collision>)
 target_link_libraries(narrowgap_conformance_collision
   PUBLIC GTest::gtest narrowgap::interfaces
   PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
 narrowgap_project_target(narrowgap_conformance_collision)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set_target_properties(narrowgap_conformance_collision PROPERTIES EXPORT_NAME conformance_collision)
+# Each suite has its own include root: the ik and planner suites both have an analytic_world.h.
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/narrowgap_conformance_collision)
+install(TARGETS narrowgap_conformance_collision EXPORT narrowgapConformanceTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
