@@ -1,0 +1,155 @@
+#include "grid_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "lattice_search.h"
+#include "narrowgap/collision_world.h"
+#include "segment_clearance.h"
+
+namespace grid_planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using narrowgap::PathRequest;
+using narrowgap::PathResult;
+using narrowgap::PathStatus;
+
+std::string mm(double v) { return std::to_string(v) + " mm"; }
+
+// Why the sphere cannot be at p_W ("" when it can).
+std::string invalidReason(const PathRequest& request, const Eigen::Vector3d& p_W, double clearance) {
+  if (!std::isfinite(p_W.x()) || !std::isfinite(p_W.y()) || !std::isfinite(p_W.z())) return "is not finite";
+  if (!request.bounds.contains(p_W)) return "lies outside the planning bounds";
+  if (!(clearance > 0.0)) return "makes the sphere touch an obstacle (clearance " + mm(clearance) + ")";
+  return {};
+}
+
+// Greedy shortcuts: from each kept vertex, the farthest later vertex whose
+// straight segment keeps the clearance of the vertices it replaces (at most
+// the preferred clearance), less the slack.
+LatticePath shortcut(const LatticePath& path, double preferred_mm, double slack_mm, const ClearanceFn& clearance) {
+  LatticePath out;
+  const std::size_t last = path.points_W.size() - 1;
+  std::size_t i = 0;
+  out.points_W.push_back(path.points_W[0]);
+  out.clearances_mm.push_back(path.clearances_mm[0]);
+  while (i < last) {
+    std::size_t best = i + 1;
+    double replaced = std::min(path.clearances_mm[i], path.clearances_mm[i + 1]);
+    for (std::size_t j = i + 2; j <= last; ++j) {
+      replaced = std::min(replaced, path.clearances_mm[j]);
+      const double threshold = std::max(0.0, std::min(replaced, preferred_mm) - slack_mm);
+      // Strictly positive: the segment must stay free.
+      if (!clearanceAtLeast(clearance, path.points_W[i], path.clearances_mm[i], path.points_W[j],
+                            path.clearances_mm[j], std::max(threshold, 1e-9))) {
+        break;
+      }
+      best = j;
+    }
+    out.points_W.push_back(path.points_W[best]);
+    out.clearances_mm.push_back(path.clearances_mm[best]);
+    i = best;
+  }
+  return out;
+}
+
+}  // namespace
+
+GridPlanner::GridPlanner(const narrowgap::PlannerSetup& /*setup*/, const narrowgap::PluginOptions& options)
+    : options_(parseOptions(options)) {}
+
+GridPlanner::GridPlanner(const GridPlannerOptions& options) : options_(options) {}
+
+narrowgap::PlannerCapabilities GridPlanner::capabilities() const {
+  narrowgap::PlannerCapabilities caps;
+  caps.optimizing = true;  // the edge cost rewards clearance
+  caps.deterministic = true;
+  return caps;
+}
+
+std::unique_ptr<narrowgap::PathPlanner> GridPlanner::clone() const { return std::make_unique<GridPlanner>(options_); }
+
+PathResult GridPlanner::plan(const PathRequest& request, narrowgap::CollisionWorld& world) {
+  const auto t0 = Clock::now();
+  const double time_limit_s = options_.time_limit_s > 0.0 ? options_.time_limit_s : request.time_limit_s;
+  const double radius = request.sphere_radius_mm;
+  const ClearanceFn clearance = [&world, radius](const Eigen::Vector3d& p_W) {
+    return world.sphereDistance(p_W, radius);
+  };
+  PathResult result;
+  const auto finish = [&](PathStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.planning_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+  };
+  if (!(radius > 0.0)) return finish(PathStatus::kFailed, "the sphere radius must be positive, got " + mm(radius));
+
+  const bool start_inside = request.bounds.contains(request.start_W);
+  const bool goal_inside = request.bounds.contains(request.goal_W);
+  const double c_start = start_inside ? clearance(request.start_W) : 0.0;
+  const double c_goal = goal_inside ? clearance(request.goal_W) : 0.0;
+  if (auto why = invalidReason(request, request.start_W, c_start); !why.empty()) {
+    return finish(PathStatus::kInvalidStart, "the start " + why);
+  }
+  if (auto why = invalidReason(request, request.goal_W, c_goal); !why.empty()) {
+    return finish(PathStatus::kInvalidGoal, "the goal " + why);
+  }
+
+  LatticePath path;
+  std::string how;
+  const double wanted = std::min({request.preferred_clearance_mm, c_start, c_goal}) - options_.shortcut_slack_mm;
+  if (clearanceAtLeast(clearance, request.start_W, c_start, request.goal_W, c_goal, std::max(wanted, 1e-9))) {
+    path.points_W = {request.start_W, request.goal_W};
+    path.clearances_mm = {c_start, c_goal};
+    how = "straight segment";
+  } else {
+    SearchInputs inputs;
+    inputs.request = &request;
+    inputs.start_clearance_mm = c_start;
+    inputs.goal_clearance_mm = c_goal;
+    inputs.heuristic_weight = options_.search_heuristic_weight;
+    inputs.clearance_weight = options_.search_clearance_weight;
+    inputs.max_nodes = static_cast<std::size_t>(options_.max_nodes);
+    inputs.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s));
+    SearchResult search = searchLattice(inputs, options_, clearance);
+    if (search.outcome == SearchOutcome::kTooLarge) return finish(PathStatus::kFailed, search.message);
+    if (search.outcome != SearchOutcome::kFound) return finish(PathStatus::kNoPath, "no path: " + search.message);
+    how = "search: " + search.message;
+    if (options_.refine_nodes > 0) {
+      // More clearance near the first path, within a node budget (repeatable) and the time left.
+      const LatticePath first = shortcut(search.path, 0.0, 0.0, clearance);
+      inputs.heuristic_weight = options_.refine_heuristic_weight;
+      inputs.clearance_weight = options_.clearance_weight;
+      inputs.max_nodes = static_cast<std::size_t>(options_.refine_nodes);
+      inputs.tube_W = &first.points_W;
+      inputs.tube_radius_mm = options_.refine_radius_mm;
+      SearchResult refined = searchLattice(inputs, options_, clearance);
+      how += "; refinement: " + refined.message;
+      if (refined.outcome == SearchOutcome::kFound) search = std::move(refined);
+    }
+    path = options_.shortcut ? shortcut(search.path, request.preferred_clearance_mm, options_.shortcut_slack_mm,
+                                        clearance)
+                             : std::move(search.path);
+    how += "; " + std::to_string(path.points_W.size()) + " waypoints after shortcuts";
+  }
+
+  result.waypoints_W = path.points_W;
+  result.length_mm = 0.0;
+  result.min_clearance_mm = std::min(c_start, c_goal);
+  for (std::size_t i = 1; i < path.points_W.size(); ++i) {
+    result.length_mm += (path.points_W[i] - path.points_W[i - 1]).norm();
+    result.min_clearance_mm = std::min(
+        result.min_clearance_mm, leastClearance(clearance, path.points_W[i - 1], path.clearances_mm[i - 1],
+                                                path.points_W[i], path.clearances_mm[i],
+                                                options_.clearance_tolerance_mm));
+  }
+  return finish(PathStatus::kSolved, how);
+}
+
+}  // namespace grid_planner
