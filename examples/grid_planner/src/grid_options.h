@@ -19,8 +19,10 @@ struct GridPlannerOptions {
   // clearance cost. The second looks for a path of more clearance within
   // refine_radius of the first one: A* with refine_heuristic_weight (1 finds
   // the cheapest lattice path, more expands fewer nodes for a path at most
-  // that factor costlier) and clearance_weight; when it exceeds refine_nodes
-  // (or the time limit), the first path is kept. refine_nodes 0 turns it off.
+  // that factor costlier) and clearance_weight; when it exceeds its node
+  // budget (8 times the first search's nodes, at least 20000, at most
+  // refine_nodes) or the time limit, the first path is kept. refine_nodes 0
+  // turns it off.
   //
   // Edge cost = length * (1 + weight * deficit^2), deficit =
   // max(0, 1 - clearance / preferred_clearance), averaged over the two ends.

@@ -19,6 +19,11 @@ using narrowgap::PathRequest;
 using narrowgap::PathResult;
 using narrowgap::PathStatus;
 
+// The refinement's node budget: kRefineFactor times the first search's, at
+// least kLeastRefineNodes, at most the refine_nodes option.
+constexpr std::size_t kRefineFactor = 8;
+constexpr std::size_t kLeastRefineNodes = 20000;
+
 std::string mm(double v) { return std::to_string(v) + " mm"; }
 
 // Why the sphere cannot be at p_W ("" when it can).
@@ -126,7 +131,10 @@ PathResult GridPlanner::plan(const PathRequest& request, narrowgap::CollisionWor
       const LatticePath first = shortcut(search.path, 0.0, 0.0, clearance);
       inputs.heuristic_weight = options_.refine_heuristic_weight;
       inputs.clearance_weight = options_.clearance_weight;
-      inputs.max_nodes = static_cast<std::size_t>(options_.refine_nodes);
+      // Worth a few times the first search, not more: where the first search
+      // was easy, a clearer path is rarely far.
+      inputs.max_nodes = std::min(static_cast<std::size_t>(options_.refine_nodes),
+                                  std::max<std::size_t>(kLeastRefineNodes, kRefineFactor * search.nodes));
       inputs.tube_W = &first.points_W;
       inputs.tube_radius_mm = options_.refine_radius_mm;
       SearchResult refined = searchLattice(inputs, options_, clearance);
