@@ -31,7 +31,7 @@ struct GridPlannerOptions {
   double refine_heuristic_weight = 1.2;
   double clearance_weight = 10.0;
   double refine_radius_mm = 30.0;
-  int refine_nodes = 200000;
+  int refine_nodes = 100000;
   // Wall-clock budget of plan(), seconds; 0 takes PathRequest::time_limit_s.
   double time_limit_s = 0.0;
   // Most lattice nodes the first search evaluates (one clearance query each).
