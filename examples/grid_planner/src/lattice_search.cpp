@@ -69,6 +69,10 @@ class Search {
     if (!latticeBounds(result)) return result;
     const double max_units = std::max(1.0, std::floor(options_.max_step_mm / options_.step_mm));
     max_level_ = std::min(20, static_cast<int>(std::floor(std::log2(max_units))));
+    // Room for a typical search up front: rehashing a large index is slow.
+    const std::size_t expected = std::min<std::size_t>(in_.max_nodes + 2, std::size_t{1} << 18);
+    nodes_.reserve(expected);
+    index_.reserve(expected);
     nodes_.push_back(makeNode(Eigen::Vector3i::Zero(), req_.start_W, in_.start_clearance_mm));
     nodes_.push_back(makeNode(Eigen::Vector3i::Zero(), req_.goal_W, in_.goal_clearance_mm));
     index_.emplace(pack(Eigen::Vector3i::Zero()), kStart);
