@@ -1,17 +1,15 @@
-// Cost of one warm-started `gradient` IK solve along a 1 mm trace, the common
-// case of the insertion planner: the right hand's end effector (position, or
+// Cost of one warm-started IK solve along a 1 mm trace, the common case of
+// the insertion planner, for the `ceres` and `gradient` plugins side by side: the right hand's end effector (position, or
 // full pose) and the locked right sole, with root + stance leg + spine + right
 // arm free, on every reference manikin of the IK conformance suite. The plugin
-// is loaded from its library file. Collision avoidance: off; Eq. 3 over the
+// is loaded from its library file (each built in this tree). Collision avoidance: off; Eq. 3 over the
 // arm and hand shapes through the suite's closed-form world; the same through
 // the fcl plugin when the plugin host finds it. Counters: median and 90th
 // percentile microseconds per solve, mean iterations per solve. Solve times are
 // this thread's CPU time (the machines are shared; wall time there measures
 // the neighbours).
 //
-// The scenarios are those of ik_ceres_bench.cpp, so the two read side by side.
-//
-//   build-release/bin/ik_gradient_bench --benchmark_filter=default
+//   build/bin/ik_bench --benchmark_filter=default1755
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -84,14 +82,21 @@ std::unique_ptr<CollisionWorld> fclWorld(const std::shared_ptr<const ManikinMode
   return registry.createCollision("fcl", setup, PluginOptions{});
 }
 
-void traceSolve(benchmark::State& state, const conformance::IkModelFixture& fixture, Avoidance avoidance,
-                FrameTarget::Orientation orientation) {
+struct Backend {
+  const char* name;         // benchmark name prefix
+  const char* plugin_file;
+};
+
+constexpr Backend kBackends[] = {{"Ceres", NARROWGAP_IK_CERES_PLUGIN}, {"Gradient", NARROWGAP_IK_GRADIENT_PLUGIN}};
+
+void traceSolve(benchmark::State& state, const Backend& backend, const conformance::IkModelFixture& fixture,
+                Avoidance avoidance, FrameTarget::Orientation orientation) {
   const std::shared_ptr<const ManikinModel> model = fixture.model();
   const Eigen::VectorXd home = fixture.home(*model);
   IkSetup setup;
   setup.model = model;
   std::unique_ptr<IkSolver> solver =
-      conformance::ikFactoryFromPlugin(NARROWGAP_IK_GRADIENT_PLUGIN)(setup, PluginOptions{});
+      conformance::ikFactoryFromPlugin(backend.plugin_file)(setup, PluginOptions{});
 
   // The trace's start: a reach ahead and up, solved and settled.
   const std::vector<int> free = conformance::stanceFreeJoints(*model, Side::kRight);
@@ -154,11 +159,14 @@ const bool kRegistered = [] {
   for (const conformance::IkModelFixture& fixture : conformance::ikConformanceFixtures()) {
     for (Avoidance a : {Avoidance::kOff, Avoidance::kAnalytic, Avoidance::kFcl}) {
       for (auto o : {FrameTarget::Orientation::kNone, FrameTarget::Orientation::kFull}) {
-        const std::string name = "GradientTrace/" + fixture.name + "/avoidance_" + avoidanceName(a) + "/" +
-                                 (o == FrameTarget::Orientation::kFull ? "full_pose" : "position");
-        benchmark::RegisterBenchmark(name.c_str(), [fixture, a, o](benchmark::State& s) {
-          traceSolve(s, fixture, a, o);
-        })->Unit(benchmark::kMicrosecond);
+        for (const Backend& backend : kBackends) {
+          const std::string name = std::string(backend.name) + "Trace/" + fixture.name + "/avoidance_" +
+                                   avoidanceName(a) + "/" +
+                                   (o == FrameTarget::Orientation::kFull ? "full_pose" : "position");
+          benchmark::RegisterBenchmark(name.c_str(), [backend, fixture, a, o](benchmark::State& s) {
+            traceSolve(s, backend, fixture, a, o);
+          })->Unit(benchmark::kMicrosecond);
+        }
       }
     }
   }
