@@ -1,0 +1,165 @@
+// The `ode` collision backend: ODE 0.16 contacts (Debian's libode-dev, double
+// precision, no libccd) turned into signed distances.
+//
+// Method. ODE reports contacts (point, normal, penetration depth) of
+// overlapping geoms and has no separation distance. Every body shape of the
+// manikin is a swept sphere (a capsule, or a sphere: the paper's RSS model),
+// so the query shape is collided as a copy whose radius is inflated by a known
+// margin m: the deepest contact depth d of the inflated copy gives the signed
+// distance m - d. Any obstacle nearer than m is in contact with the copy, so
+// the nearest of the contacts is the nearest obstacle. The margin is the
+// query's max_distance_mm (plus 1 mm, so that touching shapes are in contact);
+// for unbounded queries it starts at `margin_mm` and grows fourfold until a
+// contact is found, up to an upper bound from a point inside every obstacle
+// (so every distance is resolved, at any range).
+//
+// What is exact and what is not (measured by the tests, see docs/collision_ode.md):
+//   sphere, capsule vs sphere, capsule, box     ODE's closed forms: exact to
+//                                               rounding (1e-9 mm)
+//   sphere vs cylinder                          ODE's closed form: exact
+//   capsule vs cylinder                         ODE has no capsule-cylinder
+//                                               collider without libccd: the
+//                                               least sphere distance along the
+//                                               axis (convex in the axis
+//                                               parameter), golden-section
+//                                               search on ODE sphere-cylinder
+//                                               contacts, to 1e-7 mm
+//   sphere, capsule vs mesh                     ODE's per-triangle contacts on
+//                                               the two-sided surface (OdeMesh);
+//                                               sphere exact, capsule to ODE's
+//                                               accuracy (see the docs)
+//   box (body shape)                            the rounded box (box + ball of
+//                                               radius m) as three boxes grown
+//                                               along one axis each and twelve
+//                                               edge capsules: exact for
+//                                               separated primitives, overlaps a
+//                                               lower bound of the depth
+// Closed meshes are solids when `solid_meshes` is on: an axis end (a box
+// corner) inside the mesh, by ray parity, has depth = its distance to the
+// surface plus the radius (a lower bound when the axis passes through).
+//
+// Segment tests use ODE rays plus ODE point depths (an end inside a primitive
+// or, for solid meshes, inside a closed mesh), and a sphere of 1e-6 mm at each
+// end against meshes (touching counts as a hit).
+//
+// Threading: see ode_runtime.h. Each instance (each clone) owns its ODE geoms
+// and its space; the mesh data is shared. Collisions involving trimeshes are
+// serialised on one process-wide lock (Debian's ODE has no thread-safe
+// trimesh collision), primitive collisions run in parallel.
+//
+// Options: `broadphase` (bool, default true): cull obstacles with an ODE hash
+// space; false tests every obstacle (a reference). `solid_meshes` (bool,
+// default true): closed meshes are solids; false treats every mesh as a
+// surface. `margin_mm` (number in (0, 1e6], default 50): the first inflation
+// of an unbounded query.
+#pragma once
+
+#include <ode/ode.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "narrowgap/collision_world.h"
+#include "narrowgap/options.h"
+#include "ode_mesh.h"
+
+namespace narrowgap::ode_backend {
+
+using Vec3 = Eigen::Vector3d;
+
+// One obstacle, immutable.
+struct ObstacleModel {
+  ShapeType type = ShapeType::kSphere;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_OW = Eigen::Isometry3d::Identity();
+  Vec3 size_mm = Vec3::Zero();  // box full sizes
+  double radius_mm = 0.0;       // sphere, cylinder, capsule
+  double length_mm = 0.0;       // cylinder, capsule
+  Vec3 p_W_inside = Vec3::Zero();  // a point in the solid (a vertex of a mesh): for upper bounds
+  std::shared_ptr<const OdeMesh> mesh;
+};
+
+// One body shape, immutable.
+struct BodyShapeModel {
+  ShapeType type = ShapeType::kSphere;
+  double radius_mm = 0.0;
+  double half_length_mm = 0.0;
+  Vec3 half_mm = Vec3::Zero();
+};
+
+// What clones share.
+struct WorldModel {
+  std::vector<ObstacleModel> obstacles;
+  std::vector<BodyShapeModel> shapes;
+  std::vector<std::pair<int, int>> self_pairs;
+  bool broadphase = true;
+  bool solid_meshes = true;
+  double margin_mm = 50.0;
+  bool has_meshes = false;
+};
+
+class OdeWorld final : public CollisionWorld {
+ public:
+  OdeWorld(const CollisionSetup& setup, const PluginOptions& options);
+  ~OdeWorld() override;
+
+  CollisionCapabilities capabilities() const override;
+  std::unique_ptr<CollisionWorld> clone() const override;
+  void setBodyPoses(std::span<const Eigen::Isometry3d> X_WS) override;
+  void bodyDistances(const DistanceQuery& query, std::vector<ShapeDistance>& out) override;
+  ShapeDistance minBodyDistance(const DistanceQuery& query) override;
+  void selfDistances(double max_distance_mm, std::vector<ShapeDistance>& out) override;
+  bool segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) override;
+  double sphereDistance(const Eigen::Vector3d& center_W, double radius_mm, int* obstacle = nullptr) override;
+  bool sphereFree(const Eigen::Vector3d& center_W, double radius_mm) override;
+
+ private:
+  explicit OdeWorld(std::shared_ptr<const WorldModel> model);
+  void makeGeoms();
+
+  // A query shape: a swept sphere (segment [a, b], radius r) or a box.
+  struct Probe {
+    bool box = false;
+    Vec3 a = Vec3::Zero();
+    Vec3 b = Vec3::Zero();
+    double radius_mm = 0.0;
+    Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  // box
+    Vec3 half_mm = Vec3::Zero();                              // box
+  };
+  Probe bodyProbe(int shape) const;
+
+  // The nearest obstacle of a probe if its signed distance is <= limit.
+  bool nearestObstacle(const Probe& probe, double limit, ShapeDistance* out);
+  // Signed distance of a probe to one obstacle if it is < m (the margin).
+  bool probeObstacle(const Probe& probe, int obstacle, double m, ShapeDistance* out);
+  bool roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
+  bool roundCylinder(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
+  bool boxTarget(const Probe& probe, dGeomID target, bool mesh, double m, ShapeDistance* out);
+  // The swept sphere inflated by m against one geom: distance if < m.
+  bool roundGeom(const Vec3& a, const Vec3& b, double r, dGeomID target, bool mesh, double m, ShapeDistance* out);
+  // Solid closed meshes: the deepest of the points `ends` inside, as a body of radius r.
+  void interiorEnds(std::initializer_list<Vec3> ends, double r, int obstacle, ShapeDistance* best, bool* found);
+  bool insideMesh(const Vec3& p_W, int obstacle);
+  bool pointInPrimitive(const Vec3& p_W, int obstacle) const;
+  bool rayHits(const Vec3& a_W, const Vec3& b_W, dGeomID target, bool mesh);
+  // Obstacles whose boxes meet the probe grown by m (every one without the broad phase).
+  const std::vector<int>& candidates(const Probe& probe, double m);
+  double upperBound(const Probe& probe) const;
+
+  std::shared_ptr<const WorldModel> model_;
+  std::vector<Probe> body_;  // the current poses
+  dSpaceID space_ = nullptr;
+  std::vector<std::array<dGeomID, 2>> obstacle_geoms_;  // [1]: the reversed mesh, or null
+  std::vector<dGeomID> body_geoms_;                     // plain body shapes, for self pairs
+  dGeomID probe_sphere_ = nullptr;
+  dGeomID probe_capsule_ = nullptr;
+  dGeomID bound_ = nullptr;  // a sphere around a probe, for the broad phase
+  std::array<dGeomID, 3> grown_boxes_{};
+  dGeomID ray_ = nullptr;
+  std::vector<int> candidates_;
+  std::vector<unsigned> stamp_;
+  unsigned stamp_now_ = 0;
+};
+
+}  // namespace narrowgap::ode_backend
