@@ -16,7 +16,8 @@ namespace {
 
 constexpr double kPad_mm = 1.0;        // margin beyond a bounded query: touching shapes are in contact
 constexpr double kTouch_mm = 1e-6;     // segment ends this close to a mesh touch it
-constexpr int kMaxContacts = 64;       // per dCollide; ODE keeps the deepest when more are found
+constexpr int kMaxContacts = 4096;     // per dCollide; ODE stops at this many (a probe touching more triangles)
+constexpr int kSamples = 9;            // axis samples of a capsule against a mesh
 constexpr double kGrowth = 4.0;        // margin growth of unbounded queries
 
 bool positiveFinite(double x) { return std::isfinite(x) && x > 0.0; }
@@ -46,18 +47,21 @@ struct Contact {
   Vec3 n = Vec3::UnitZ();
 };
 
-bool deepest(dGeomID probe, dGeomID target, bool mesh, Contact* best) {
-  dContactGeom contacts[kMaxContacts];
-  int count = 0;
+thread_local std::vector<dContactGeom> t_contacts(kMaxContacts);
+
+int collide(dGeomID probe, dGeomID target, bool mesh) {
   if (mesh) {
     std::lock_guard<std::mutex> lock(meshLock());
-    count = dCollide(probe, target, kMaxContacts, contacts, sizeof(dContactGeom));
-  } else {
-    count = dCollide(probe, target, kMaxContacts, contacts, sizeof(dContactGeom));
+    return dCollide(probe, target, kMaxContacts, t_contacts.data(), sizeof(dContactGeom));
   }
+  return dCollide(probe, target, kMaxContacts, t_contacts.data(), sizeof(dContactGeom));
+}
+
+bool deepest(dGeomID probe, dGeomID target, bool mesh, Contact* best) {
+  const int count = collide(probe, target, mesh);
   bool found = false;
   for (int i = 0; i < count; ++i) {
-    const dContactGeom& c = contacts[i];
+    const dContactGeom& c = t_contacts[i];
     if (!std::isfinite(c.depth) || c.depth <= best->depth) continue;
     Vec3 n = toVec(c.normal);
     if (c.g1 != probe) n = -n;
@@ -66,6 +70,30 @@ bool deepest(dGeomID probe, dGeomID target, bool mesh, Contact* best) {
     best->depth = c.depth;
     best->pos = toVec(c.pos);
     best->n = n / norm;
+    found = true;
+  }
+  return found;
+}
+
+// A sphere probe centred at c against a trimesh. ODE's sphere-triangle
+// contact point is the triangle's closest point to c, but its depth is
+// projected on the face normal (short near edges and vertices): the distance
+// is taken from the point instead, |c - pos|, exact.
+bool nearestOnMesh(dGeomID probe, const Vec3& c, dGeomID target, Contact* best) {
+  const int count = collide(probe, target, true);
+  bool found = false;
+  double best_sq = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count; ++i) {
+    const Vec3 pos = toVec(t_contacts[i].pos);
+    const double sq = (c - pos).squaredNorm();
+    if (!std::isfinite(sq) || sq >= best_sq) continue;
+    best_sq = sq;
+    best->pos = pos;
+    const double dist = std::sqrt(sq);
+    Vec3 n = toVec(t_contacts[i].normal);
+    if (t_contacts[i].g1 != probe) n = -n;
+    best->n = dist > 1e-9 ? Vec3((c - pos) / dist) : Vec3(n.normalized());
+    best->depth = dGeomSphereGetRadius(probe) - dist;
     found = true;
   }
   return found;
@@ -270,8 +298,13 @@ void OdeWorld::makeGeoms() {
 
 CollisionCapabilities OdeWorld::capabilities() const {
   CollisionCapabilities c;
-  c.distance_tolerance_mm = 1e-6;
-  c.penetration_tolerance_mm = 1e-6;
+  // Measured by the conformance suite: ODE's primitive closed forms agree to
+  // rounding; against meshes OPCODE keeps the vertices in single precision,
+  // which costs up to about 2e-6 mm at 200 mm from the origin.
+  c.distance_tolerance_mm = 1e-5;
+  // On the conformance poses (an axis end or a box corner poking in); see the
+  // header comment for the cases where the depth is only a lower bound.
+  c.penetration_tolerance_mm = 1e-5;
   c.meshes = true;
   c.self_collision = true;
   c.mesh_interior_is_solid = model_->solid_meshes;
@@ -369,34 +402,63 @@ bool OdeWorld::roundGeom(const Vec3& a, const Vec3& b, double r, dGeomID target,
     dGeomSetPosition(probe, a.x(), a.y(), a.z());
   }
   Contact c;
-  if (!deepest(probe, target, mesh, &c)) return false;
+  const bool found = mesh && length == 0.0 ? nearestOnMesh(probe, a, target, &c) : deepest(probe, target, mesh, &c);
+  if (!found) return false;
   const ShapeDistance d = fromContact(a, b, r, m, c);
   if (!(d.distance_mm < m)) return false;
   *out = d;
   return true;
 }
 
-bool OdeWorld::roundCylinder(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out) {
-  // ODE (without libccd) has no capsule-cylinder collider. The distance of
-  // the sphere at axis point p(t) is convex in t; minimise it by golden
-  // section with spheres inflated enough to touch the cylinder everywhere.
-  const ObstacleModel& o = model_->obstacles[obstacle];
-  const dGeomID target = obstacle_geoms_[obstacle][0];
-  const double big = (0.5 * (a + b) - o.X_WO.translation()).norm() + 0.5 * (b - a).norm() + kPad_mm;
-  auto at = [&](double t, ShapeDistance* d) {
-    const Vec3 p = a + t * (b - a);
-    if (!roundGeom(p, p, r, target, false, big, d)) d->distance_mm = std::numeric_limits<double>::infinity();
-    return d->distance_mm;
-  };
-  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+double OdeWorld::sphereAt(const Vec3& p, double r, int obstacle, double m, ShapeDistance* out) {
+  const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
+  out->distance_mm = std::numeric_limits<double>::infinity();
+  for (dGeomID g : obstacle_geoms_[obstacle]) {
+    ShapeDistance d;
+    if (g && roundGeom(p, p, r, g, mesh, m, &d) && d.distance_mm < out->distance_mm) *out = d;
+  }
+  return out->distance_mm;
+}
+
+bool OdeWorld::axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, bool convex, double m,
+                          ShapeDistance* out) {
+  // The least distance of the spheres along the axis, p(t) = a + t (b - a):
+  // exact sphere distances from ODE, minimised over t. Spheres inflated by
+  // m + L reach the obstacle from every t when the capsule is within m.
+  const double length = (b - a).norm();
+  const double reach = m + length;
+  auto at = [&](double t, ShapeDistance* d) { return sphereAt(a + t * (b - a), r, obstacle, reach, d); };
   double lo = 0.0;
   double hi = 1.0;
+  ShapeDistance best;
+  if (!convex) {
+    // A mesh: the distance along the axis is a minimum of convex functions.
+    // Sample it, then refine around the best sample.
+    ShapeDistance mid;
+    if (!std::isfinite(sphereAt(0.5 * (a + b), r, obstacle, m + 0.5 * length, &mid))) return false;
+    int best_k = 0;
+    for (int k = 0; k < kSamples; ++k) {
+      ShapeDistance d;
+      if (at(double(k) / (kSamples - 1), &d) < best.distance_mm) {
+        best = d;
+        best_k = k;
+      }
+    }
+    lo = std::max(0.0, double(best_k - 1) / (kSamples - 1));
+    hi = std::min(1.0, double(best_k + 1) / (kSamples - 1));
+  } else {
+    for (double t : {0.0, 1.0}) {  // the minimum may sit at an end, where golden section only converges
+      ShapeDistance e;
+      if (at(t, &e) < best.distance_mm) best = e;
+    }
+  }
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
   ShapeDistance d1, d2;
   double t1 = hi - phi * (hi - lo);
   double t2 = lo + phi * (hi - lo);
   double f1 = at(t1, &d1);
   double f2 = at(t2, &d2);
-  const double resolution = 1e-9 / std::max(1.0, (b - a).norm());
+  const double resolution = 1e-9 / std::max(1.0, length);
   while (hi - lo > resolution) {
     if (f1 <= f2) {
       hi = t2;
@@ -412,12 +474,8 @@ bool OdeWorld::roundCylinder(const Vec3& a, const Vec3& b, double r, int obstacl
       f2 = at(t2, &d2);
     }
   }
-  ShapeDistance best;
-  at(0.5 * (lo + hi), &best);
-  for (double t : {0.0, 1.0}) {  // the minimum may sit at an end, where golden section only converges
-    ShapeDistance e;
-    if (at(t, &e) < best.distance_mm) best = e;
-  }
+  ShapeDistance last;
+  if (at(0.5 * (lo + hi), &last) < best.distance_mm) best = last;
   if (!(best.distance_mm < m)) return false;
   *out = best;
   return true;
@@ -490,20 +548,36 @@ void OdeWorld::interiorEnds(std::initializer_list<Vec3> ends, double r, int obst
 
 bool OdeWorld::roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out) {
   const ObstacleModel& o = model_->obstacles[obstacle];
-  if (o.type == ShapeType::kCylinder && (b - a).norm() > 0.0) return roundCylinder(a, b, r, obstacle, m, out);
+  const bool segment = (b - a).norm() > 0.0;
   const bool mesh = o.type == ShapeType::kMesh;
   bool found = false;
   ShapeDistance best;
-  for (dGeomID g : obstacle_geoms_[obstacle]) {
-    ShapeDistance d;
-    if (g && roundGeom(a, b, r, g, mesh, m, &d) && (!found || d.distance_mm < best.distance_mm)) {
-      best = d;
-      found = true;
-    }
+  if (!segment || o.type == ShapeType::kSphere || o.type == ShapeType::kCapsule) {
+    // ODE's closed forms (sphere against anything, capsule against sphere and capsule).
+    found = std::isfinite(sphereOrCapsule(a, b, r, obstacle, m, &best));
+  } else if (o.type == ShapeType::kBox) {
+    // ODE's capsule-box is exact when separated; overlapping, its depth is
+    // that of one axis point, not the deepest.
+    found = roundGeom(a, b, r, obstacle_geoms_[obstacle][0], false, m, &best);
+    if (found && best.distance_mm <= 0.0) found = axisSearch(a, b, r, obstacle, true, m, &best);
+  } else {
+    // Cylinders (no capsule-cylinder collider in ODE without libccd) and
+    // meshes (ODE's capsule-trimesh depths are approximate).
+    found = axisSearch(a, b, r, obstacle, !mesh, m, &best);
   }
   if (mesh && model_->solid_meshes && o.mesh->closed()) interiorEnds({a, b}, r, obstacle, &best, &found);
   if (found) *out = best;
   return found;
+}
+
+double OdeWorld::sphereOrCapsule(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out) {
+  const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
+  out->distance_mm = std::numeric_limits<double>::infinity();
+  for (dGeomID g : obstacle_geoms_[obstacle]) {
+    ShapeDistance d;
+    if (g && roundGeom(a, b, r, g, mesh, m, &d) && d.distance_mm < out->distance_mm) *out = d;
+  }
+  return out->distance_mm;
 }
 
 bool OdeWorld::boxTarget(const Probe& probe, dGeomID target, bool mesh, double m, ShapeDistance* out) {
@@ -685,7 +759,11 @@ bool OdeWorld::pointInPrimitive(const Vec3& p_W, int obstacle) const {
   const ObstacleModel& o = model_->obstacles[obstacle];
   const dGeomID g = obstacle_geoms_[obstacle][0];
   switch (o.type) {
-    case ShapeType::kBox: return dGeomBoxPointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
+    case ShapeType::kBox: {
+      // dGeomBoxPointDepth returns -(distance to the far face) just outside a face: useless for touching.
+      const Vec3 p = o.X_OW * p_W;
+      return (p.cwiseAbs().array() <= 0.5 * o.size_mm.array() + kTouch_mm).all();
+    }
     case ShapeType::kSphere: return dGeomSpherePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
     case ShapeType::kCapsule: return dGeomCapsulePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
     case ShapeType::kCylinder: {

@@ -134,7 +134,11 @@ class OdeWorld final : public CollisionWorld {
   // Signed distance of a probe to one obstacle if it is < m (the margin).
   bool probeObstacle(const Probe& probe, int obstacle, double m, ShapeDistance* out);
   bool roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
-  bool roundCylinder(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
+  // The least sphere distance along the axis (golden section; sampled first when not convex).
+  bool axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, bool convex, double m, ShapeDistance* out);
+  // Exact distance of a sphere (radius r at p) to an obstacle, if < m; infinity otherwise.
+  double sphereAt(const Vec3& p, double r, int obstacle, double m, ShapeDistance* out);
+  double sphereOrCapsule(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
   bool boxTarget(const Probe& probe, dGeomID target, bool mesh, double m, ShapeDistance* out);
   // The swept sphere inflated by m against one geom: distance if < m.
   bool roundGeom(const Vec3& a, const Vec3& b, double r, dGeomID target, bool mesh, double m, ShapeDistance* out);

@@ -4,4 +4,4 @@
 
 INSTANTIATE_COLLISION_CONFORMANCE(Ode, narrowgap::conformance::CollisionBackend{
                                            "ode", narrowgap::conformance::loadCollisionFactory(NARROWGAP_ODE_PLUGIN_FILE),
-                                           1e-6, 1e-6});
+                                           1e-5, 1e-5});
