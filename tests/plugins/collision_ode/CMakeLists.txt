@@ -10,3 +10,13 @@ narrowgap_add_test(collision_ode_test
 target_compile_definitions(collision_ode_test PRIVATE
   NARROWGAP_ODE_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_ode>")
 add_dependencies(collision_ode_test narrowgap_collision_ode)
+
+# fcl and ode on the default manikin in the engine bay (both plugin files).
+narrowgap_add_test(collision_fcl_ode_agreement_test
+  SOURCES fcl_ode_agreement_test.cpp
+  LIBRARIES narrowgap::conformance_collision narrowgap::framework
+  LABELS integration collision)
+target_compile_definitions(collision_fcl_ode_agreement_test PRIVATE
+  NARROWGAP_FCL_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_fcl>"
+  NARROWGAP_ODE_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_ode>")
+add_dependencies(collision_fcl_ode_agreement_test narrowgap_collision_fcl narrowgap_collision_ode)
