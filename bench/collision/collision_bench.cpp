@@ -1,6 +1,7 @@
 // Collision queries of a 40-shape body against about 10,000 mesh triangles
-// plus primitives (the conformance suite's test scene), through the fcl
-// plugin library. Run a Release build; read the medians:
+// plus primitives (the conformance suite's test scene), through the fcl and
+// the ode plugin libraries side by side (the same poses, the same run; the
+// benchmark names end in /fcl or /ode). Run a Release build; read the medians:
 //   collision_bench --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -20,10 +21,10 @@ struct Fixture {
   std::vector<std::vector<Eigen::Isometry3d>> poses;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segments;
 
-  explicit Fixture(const char* broadphase) {
+  Fixture(const char* plugin_file, const char* broadphase) {
     PluginOptions options;
     options.set("broadphase", broadphase);
-    world = conformance::loadCollisionFactory(NARROWGAP_FCL_PLUGIN_FILE, options)(CollisionSetup{scene, body});
+    world = conformance::loadCollisionFactory(plugin_file, options)(CollisionSetup{scene, body});
     std::mt19937 rng(42);
     for (int i = 0; i < 64; ++i) poses.push_back(conformance::randomPoses(*body, scene->workspace, rng));
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -42,14 +43,19 @@ struct Fixture {
   }
 };
 
-Fixture& fixture(bool broadphase = true) {
-  static Fixture with("true");
-  static Fixture without("false");
-  return broadphase ? with : without;
+enum Backend { kFcl = 0, kOde = 1 };
+
+Fixture& fixture(Backend backend, bool broadphase = true) {
+  static Fixture fcl_with(NARROWGAP_FCL_PLUGIN_FILE, "true");
+  static Fixture fcl_without(NARROWGAP_FCL_PLUGIN_FILE, "false");
+  static Fixture ode_with(NARROWGAP_ODE_PLUGIN_FILE, "true");
+  static Fixture ode_without(NARROWGAP_ODE_PLUGIN_FILE, "false");
+  if (backend == kOde) return broadphase ? ode_with : ode_without;
+  return broadphase ? fcl_with : fcl_without;
 }
 
-void bodyDistances(benchmark::State& state, bool broadphase) {
-  Fixture& f = fixture(broadphase);
+void bodyDistances(benchmark::State& state, Backend backend, bool broadphase) {
+  Fixture& f = fixture(backend, broadphase);
   DistanceQuery query;
   query.max_distance_mm = state.range(0) < 0 ? std::numeric_limits<double>::infinity() : double(state.range(0));
   std::vector<ShapeDistance> out;
@@ -64,13 +70,15 @@ void bodyDistances(benchmark::State& state, bool broadphase) {
 }
 
 // Argument: max_distance_mm, -1 for infinity.
-void BM_BodyDistances(benchmark::State& state) { bodyDistances(state, true); }
-BENCHMARK(BM_BodyDistances)->Arg(-1)->Arg(50)->Arg(20)->Unit(benchmark::kMicrosecond);
-void BM_BodyDistancesNoBroadphase(benchmark::State& state) { bodyDistances(state, false); }
-BENCHMARK(BM_BodyDistancesNoBroadphase)->Arg(-1)->Arg(50)->Unit(benchmark::kMicrosecond);
+void BM_BodyDistances(benchmark::State& state, Backend backend) { bodyDistances(state, backend, true); }
+BENCHMARK_CAPTURE(BM_BodyDistances, fcl, kFcl)->Arg(-1)->Arg(50)->Arg(20)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BodyDistances, ode, kOde)->Arg(-1)->Arg(50)->Arg(20)->Unit(benchmark::kMicrosecond);
+void BM_BodyDistancesNoBroadphase(benchmark::State& state, Backend backend) { bodyDistances(state, backend, false); }
+BENCHMARK_CAPTURE(BM_BodyDistancesNoBroadphase, fcl, kFcl)->Arg(-1)->Arg(50)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BodyDistancesNoBroadphase, ode, kOde)->Arg(-1)->Arg(50)->Unit(benchmark::kMicrosecond);
 
-void BM_MinBodyDistance(benchmark::State& state) {
-  Fixture& f = fixture();
+void BM_MinBodyDistance(benchmark::State& state, Backend backend) {
+  Fixture& f = fixture(backend);
   DistanceQuery query;
   query.max_distance_mm = state.range(0) < 0 ? std::numeric_limits<double>::infinity() : double(state.range(0));
   std::size_t i = 0;
@@ -79,10 +87,11 @@ void BM_MinBodyDistance(benchmark::State& state) {
     benchmark::DoNotOptimize(f.world->minBodyDistance(query));
   }
 }
-BENCHMARK(BM_MinBodyDistance)->Arg(-1)->Arg(50)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MinBodyDistance, fcl, kFcl)->Arg(-1)->Arg(50)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MinBodyDistance, ode, kOde)->Arg(-1)->Arg(50)->Unit(benchmark::kMicrosecond);
 
-void BM_SelfDistances(benchmark::State& state) {
-  Fixture& f = fixture();
+void BM_SelfDistances(benchmark::State& state, Backend backend) {
+  Fixture& f = fixture(backend);
   std::vector<ShapeDistance> out;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -92,37 +101,41 @@ void BM_SelfDistances(benchmark::State& state) {
   }
   state.counters["pairs"] = double(f.body->self_pairs.size());
 }
-BENCHMARK(BM_SelfDistances)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SelfDistances, fcl, kFcl)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SelfDistances, ode, kOde)->Unit(benchmark::kMicrosecond);
 
-void BM_SegmentHits(benchmark::State& state) {
-  Fixture& f = fixture();
+void BM_SegmentHits(benchmark::State& state, Backend backend) {
+  Fixture& f = fixture(backend);
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [a, b] = f.segments[i++ % f.segments.size()];
     benchmark::DoNotOptimize(f.world->segmentHits(a, b));
   }
 }
-BENCHMARK(BM_SegmentHits)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SegmentHits, fcl, kFcl)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SegmentHits, ode, kOde)->Unit(benchmark::kMicrosecond);
 
-void BM_SphereDistance(benchmark::State& state) {
-  Fixture& f = fixture();
+void BM_SphereDistance(benchmark::State& state, Backend backend) {
+  Fixture& f = fixture(backend);
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [a, b] = f.segments[i++ % f.segments.size()];
     benchmark::DoNotOptimize(f.world->sphereDistance(a, 5.0));
   }
 }
-BENCHMARK(BM_SphereDistance)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SphereDistance, fcl, kFcl)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SphereDistance, ode, kOde)->Unit(benchmark::kMicrosecond);
 
-void BM_SphereFree(benchmark::State& state) {
-  Fixture& f = fixture();
+void BM_SphereFree(benchmark::State& state, Backend backend) {
+  Fixture& f = fixture(backend);
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& [a, b] = f.segments[i++ % f.segments.size()];
     benchmark::DoNotOptimize(f.world->sphereFree(a, 5.0));
   }
 }
-BENCHMARK(BM_SphereFree)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SphereFree, fcl, kFcl)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SphereFree, ode, kOde)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace narrowgap
