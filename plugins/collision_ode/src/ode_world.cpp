@@ -425,8 +425,10 @@ bool OdeWorld::axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, 
   // The least distance of the spheres along the axis, p(t) = a + t (b - a):
   // exact sphere distances from ODE, minimised over t. Spheres inflated by
   // m + L reach the obstacle from every t when the capsule is within m.
+  // The spheres' inflation bounds the triangles each one touches, so it is
+  // kept as small as the bound |f(t) - f(s)| <= |t - s| L allows.
   const double length = (b - a).norm();
-  const double reach = m + length;
+  double reach = m + length;
   auto at = [&](double t, ShapeDistance* d) { return sphereAt(a + t * (b - a), r, obstacle, reach, d); };
   double lo = 0.0;
   double hi = 1.0;
@@ -435,7 +437,9 @@ bool OdeWorld::axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, 
     // A mesh: the distance along the axis is a minimum of convex functions.
     // Sample it, then refine around the best sample.
     ShapeDistance mid;
-    if (!std::isfinite(sphereAt(0.5 * (a + b), r, obstacle, m + 0.5 * length, &mid))) return false;
+    const double f_mid = sphereAt(0.5 * (a + b), r, obstacle, m + 0.5 * length, &mid);
+    if (!std::isfinite(f_mid)) return false;
+    reach = std::max(f_mid, 0.0) + 0.5 * length + kPad_mm;
     int best_k = 0;
     for (int k = 0; k < kSamples; ++k) {
       ShapeDistance d;
@@ -446,6 +450,7 @@ bool OdeWorld::axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, 
     }
     lo = std::max(0.0, double(best_k - 1) / (kSamples - 1));
     hi = std::min(1.0, double(best_k + 1) / (kSamples - 1));
+    reach = std::max(best.distance_mm, 0.0) + length / (kSamples - 1) + kPad_mm;
   } else {
     for (double t : {0.0, 1.0}) {  // the minimum may sit at an end, where golden section only converges
       ShapeDistance e;
