@@ -1,3 +1,5 @@
+// The ode collision backend; the method and its accuracy are described at the
+// top of ode_world.h and in docs/collision_ode.md.
 #include "ode_world.h"
 
 #include <algorithm>
@@ -130,6 +132,72 @@ Eigen::Isometry3d segmentPose(const Vec3& a, const Vec3& b) {
   X.translation() = 0.5 * (a + b);
   if (d.norm() > 0.0) X.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix();
   return X;
+}
+
+// Brent's minimiser of f on [lo, hi] (golden section with parabolic steps),
+// to `tol` in the argument. f must be finite on [lo, hi].
+template <typename F>
+void brentMinimise(double lo, double hi, double tol, const F& f) {
+  constexpr double kGolden = 0.3819660112501051;
+  double a = lo;
+  double b = hi;
+  double x = a + kGolden * (b - a);
+  double w = x;
+  double v = x;
+  double fx = f(x);
+  double fw = fx;
+  double fv = fx;
+  double d = 0.0;
+  double e = 0.0;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const double xm = 0.5 * (a + b);
+    const double tol2 = 2.0 * tol;
+    if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) return;
+    bool golden = true;
+    if (std::abs(e) > tol) {
+      const double r = (x - w) * (fx - fv);
+      double q = (x - v) * (fx - fw);
+      double p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      const double e_before = e;
+      e = d;
+      if (std::isfinite(p) && std::isfinite(q) && std::abs(p) < std::abs(0.5 * q * e_before) && p > q * (a - x) &&
+          p < q * (b - x)) {
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = xm >= x ? tol : -tol;
+        golden = false;
+      }
+    }
+    if (golden) {
+      e = x >= xm ? a - x : b - x;
+      d = kGolden * e;
+    }
+    const double u = std::abs(d) >= tol ? x + d : x + (d >= 0.0 ? tol : -tol);
+    const double fu = f(u);
+    if (fu <= fx) {
+      (u >= x ? a : b) = x;
+      v = w;
+      fv = fw;
+      w = x;
+      fw = fx;
+      x = u;
+      fx = fu;
+    } else {
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w;
+        fv = fw;
+        w = u;
+        fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u;
+        fv = fu;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -457,30 +525,13 @@ bool OdeWorld::axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, 
       if (at(t, &e) < best.distance_mm) best = e;
     }
   }
-  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-  ShapeDistance d1, d2;
-  double t1 = hi - phi * (hi - lo);
-  double t2 = lo + phi * (hi - lo);
-  double f1 = at(t1, &d1);
-  double f2 = at(t2, &d2);
-  const double resolution = 1e-9 / std::max(1.0, length);
-  while (hi - lo > resolution) {
-    if (f1 <= f2) {
-      hi = t2;
-      t2 = t1;
-      f2 = f1;
-      t1 = hi - phi * (hi - lo);
-      f1 = at(t1, &d1);
-    } else {
-      lo = t1;
-      t1 = t2;
-      f1 = f2;
-      t2 = lo + phi * (hi - lo);
-      f2 = at(t2, &d2);
-    }
-  }
-  ShapeDistance last;
-  if (at(0.5 * (lo + hi), &last) < best.distance_mm) best = last;
+  // Every evaluation is a true sphere distance: keep the least seen.
+  brentMinimise(lo, hi, 1e-9 / std::max(1.0, length), [&](double t) {
+    ShapeDistance d;
+    const double f = at(t, &d);
+    if (f < best.distance_mm) best = d;
+    return std::isfinite(f) ? f : 1e300;
+  });
   if (!(best.distance_mm < m)) return false;
   *out = best;
   return true;

@@ -13,27 +13,36 @@
 // contact is found, up to an upper bound from a point inside every obstacle
 // (so every distance is resolved, at any range).
 //
-// What is exact and what is not (measured by the tests, see docs/collision_ode.md):
-//   sphere, capsule vs sphere, capsule, box     ODE's closed forms: exact to
-//                                               rounding (1e-9 mm)
-//   sphere vs cylinder                          ODE's closed form: exact
-//   capsule vs cylinder                         ODE has no capsule-cylinder
-//                                               collider without libccd: the
-//                                               least sphere distance along the
-//                                               axis (convex in the axis
-//                                               parameter), golden-section
-//                                               search on ODE sphere-cylinder
-//                                               contacts, to 1e-7 mm
-//   sphere, capsule vs mesh                     ODE's per-triangle contacts on
-//                                               the two-sided surface (OdeMesh);
-//                                               sphere exact, capsule to ODE's
-//                                               accuracy (see the docs)
-//   box (body shape)                            the rounded box (box + ball of
-//                                               radius m) as three boxes grown
-//                                               along one axis each and twelve
-//                                               edge capsules: exact for
-//                                               separated primitives, overlaps a
-//                                               lower bound of the depth
+// What is exact and what is not (measured by the tests; docs/collision_ode.md):
+//   sphere, capsule vs sphere, capsule      ODE's closed forms: rounding
+//   sphere vs box, cylinder                 ODE's closed forms: rounding
+//   capsule vs box                          ODE capsule-box when separated;
+//                                           overlapping (ODE's depth is that
+//                                           of one axis point) the deepest
+//                                           axis point by golden section on
+//                                           ODE sphere-box depths (convex)
+//   capsule vs cylinder                     no collider without libccd: golden
+//                                           section over the axis on ODE
+//                                           sphere-cylinder contacts
+//   sphere vs mesh                          ODE's sphere-triangle contact point
+//                                           is the exact closest point but its
+//                                           depth is projected on the face
+//                                           normal (short near edges and
+//                                           vertices): the distance is taken
+//                                           from the point. OPCODE keeps the
+//                                           vertices in single precision:
+//                                           about 2e-6 mm at 200 mm
+//   capsule vs mesh                         ODE's capsule-trimesh depths are
+//                                           wrong when deep: not used; the
+//                                           least sphere distance along the
+//                                           axis, sampled, then refined
+//   box (body shape)                        the rounded box (box + ball of
+//                                           radius m) as three boxes grown
+//                                           along one axis each and twelve
+//                                           edge capsules: exact for
+//                                           separated primitives, overlaps a
+//                                           lower bound of the depth
+// The conformance suite's parameter, and the declared capabilities: 1e-5 mm.
 // Closed meshes are solids when `solid_meshes` is on: an axis end (a box
 // corner) inside the mesh, by ray parity, has depth = its distance to the
 // surface plus the radius (a lower bound when the axis passes through).
