@@ -36,9 +36,10 @@ OdeMesh::OdeMesh(const TriangleMesh& mesh) {
       const int v = t[(k + 1) % 3];
       ++edges[{std::min(u, v), std::max(u, v)}];
     }
-    back_indices_.push_back(static_cast<dTriIndex>(t[0]));
-    back_indices_.push_back(static_cast<dTriIndex>(t[2]));
-    back_indices_.push_back(static_cast<dTriIndex>(t[1]));
+  }
+  two_sided_indices_ = front_indices_;
+  for (const auto& t : mesh.triangles) {
+    for (int k : {0, 2, 1}) two_sided_indices_.push_back(static_cast<dTriIndex>(t[k]));
   }
   closed_ = true;
   for (const auto& [edge, count] : edges) closed_ = closed_ && count == 2;
@@ -46,18 +47,17 @@ OdeMesh::OdeMesh(const TriangleMesh& mesh) {
   OdeThread::ensure();
   std::lock_guard<std::mutex> lock(meshLock());
   front_ = dGeomTriMeshDataCreate();
-  back_ = dGeomTriMeshDataCreate();
-  const int index_count = static_cast<int>(front_indices_.size());
-  dGeomTriMeshDataBuildDouble(front_, vertices_.data(), 3 * sizeof(dReal), n, front_indices_.data(), index_count,
-                              3 * sizeof(dTriIndex));
-  dGeomTriMeshDataBuildDouble(back_, vertices_.data(), 3 * sizeof(dReal), n, back_indices_.data(), index_count,
-                              3 * sizeof(dTriIndex));
+  two_sided_ = dGeomTriMeshDataCreate();
+  dGeomTriMeshDataBuildDouble(front_, vertices_.data(), 3 * sizeof(dReal), n, front_indices_.data(),
+                              static_cast<int>(front_indices_.size()), 3 * sizeof(dTriIndex));
+  dGeomTriMeshDataBuildDouble(two_sided_, vertices_.data(), 3 * sizeof(dReal), n, two_sided_indices_.data(),
+                              static_cast<int>(two_sided_indices_.size()), 3 * sizeof(dTriIndex));
 }
 
 OdeMesh::~OdeMesh() {
   std::lock_guard<std::mutex> lock(meshLock());
   if (front_) dGeomTriMeshDataDestroy(front_);
-  if (back_) dGeomTriMeshDataDestroy(back_);
+  if (two_sided_) dGeomTriMeshDataDestroy(two_sided_);
 }
 
 }  // namespace narrowgap::ode_backend

@@ -3,9 +3,9 @@
 //
 // ODE's sphere and capsule trimesh colliders skip a triangle when the probe's
 // centre lies behind its plane, so a single trimesh is a one-sided surface.
-// The mesh is therefore built twice: as given (`front`) and with every
-// triangle's winding reversed (`back`); the two together are the two-sided
-// surface, and distances to it are unsigned surface distances. A mesh whose
+// The mesh is therefore built twice: as given (`front`, for rays), and with
+// every triangle also present with its winding reversed (`two_sided`, one BVH
+// traversal for both sides): distances to it are unsigned surface distances. A mesh whose
 // every edge is shared by exactly two triangles is `closed` and bounds a
 // solid (inside tests by ray parity, in OdeWorld).
 #pragma once
@@ -27,7 +27,7 @@ class OdeMesh {
   OdeMesh& operator=(const OdeMesh&) = delete;
 
   dTriMeshDataID front() const { return front_; }
-  dTriMeshDataID back() const { return back_; }
+  dTriMeshDataID twoSided() const { return two_sided_; }
   bool closed() const { return closed_; }
   // A vertex, in the mesh frame: a point on the surface, for upper bounds.
   const Eigen::Vector3d& anyVertex() const { return any_vertex_; }
@@ -39,9 +39,9 @@ class OdeMesh {
  private:
   std::vector<dReal> vertices_;
   std::vector<dTriIndex> front_indices_;
-  std::vector<dTriIndex> back_indices_;
+  std::vector<dTriIndex> two_sided_indices_;
   dTriMeshDataID front_ = nullptr;
-  dTriMeshDataID back_ = nullptr;
+  dTriMeshDataID two_sided_ = nullptr;
   bool closed_ = false;
   Eigen::Vector3d any_vertex_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_min_ = Eigen::Vector3d::Zero();

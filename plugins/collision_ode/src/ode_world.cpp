@@ -323,8 +323,8 @@ void OdeWorld::makeGeoms() {
       case ShapeType::kCapsule: g[0] = dCreateCapsule(space_, o.radius_mm, o.length_mm); break;
       case ShapeType::kCylinder: g[0] = dCreateCylinder(space_, o.radius_mm, o.length_mm); break;
       case ShapeType::kMesh:
-        g[0] = dCreateTriMesh(space_, o.mesh->front(), nullptr, nullptr, nullptr);
-        g[1] = dCreateTriMesh(space_, o.mesh->back(), nullptr, nullptr, nullptr);
+        g[0] = dCreateTriMesh(space_, o.mesh->twoSided(), nullptr, nullptr, nullptr);
+        g[1] = dCreateTriMesh(space_, o.mesh->front(), nullptr, nullptr, nullptr);
         break;
     }
     for (dGeomID geom : g) {
@@ -481,10 +481,8 @@ bool OdeWorld::roundGeom(const Vec3& a, const Vec3& b, double r, dGeomID target,
 double OdeWorld::sphereAt(const Vec3& p, double r, int obstacle, double m, ShapeDistance* out) {
   const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
   out->distance_mm = std::numeric_limits<double>::infinity();
-  for (dGeomID g : obstacle_geoms_[obstacle]) {
-    ShapeDistance d;
-    if (g && roundGeom(p, p, r, g, mesh, m, &d) && d.distance_mm < out->distance_mm) *out = d;
-  }
+  ShapeDistance d;
+  if (roundGeom(p, p, r, obstacle_geoms_[obstacle][0], mesh, m, &d)) *out = d;
   return out->distance_mm;
 }
 
@@ -555,7 +553,7 @@ bool OdeWorld::insideMesh(const Vec3& p_W, int obstacle) {
     int count = 0;
     {
       std::lock_guard<std::mutex> lock(meshLock());
-      count = dCollide(ray_, obstacle_geoms_[obstacle][0], kMaxContacts, contacts, sizeof(dContactGeom));
+      count = dCollide(ray_, obstacle_geoms_[obstacle][1], kMaxContacts, contacts, sizeof(dContactGeom));
     }
     // Crossings at the same distance along the ray are one crossing.
     std::vector<double> t;
@@ -579,13 +577,7 @@ void OdeWorld::interiorEnds(std::initializer_list<Vec3> ends, double r, int obst
     ShapeDistance s;
     bool hit = false;
     for (double rho = kPad_mm; !hit && rho < 4.0 * o.mesh->diagonal() + 4.0 * kPad_mm; rho *= kGrowth) {
-      ShapeDistance front, back;
-      const bool f = roundGeom(p, p, 0.0, obstacle_geoms_[obstacle][0], true, rho, &front);
-      const bool k = roundGeom(p, p, 0.0, obstacle_geoms_[obstacle][1], true, rho, &back);
-      if (f || k) {
-        s = (f && (!k || front.distance_mm <= back.distance_mm)) ? front : back;
-        hit = true;
-      }
+      hit = roundGeom(p, p, 0.0, obstacle_geoms_[obstacle][0], true, rho, &s);
     }
     if (!hit) continue;
     const double dist = std::max(s.distance_mm, 0.0);
@@ -629,10 +621,8 @@ bool OdeWorld::roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacl
 double OdeWorld::sphereOrCapsule(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out) {
   const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
   out->distance_mm = std::numeric_limits<double>::infinity();
-  for (dGeomID g : obstacle_geoms_[obstacle]) {
-    ShapeDistance d;
-    if (g && roundGeom(a, b, r, g, mesh, m, &d) && d.distance_mm < out->distance_mm) *out = d;
-  }
+  ShapeDistance d;
+  if (roundGeom(a, b, r, obstacle_geoms_[obstacle][0], mesh, m, &d)) *out = d;
   return out->distance_mm;
 }
 
@@ -663,13 +653,7 @@ bool OdeWorld::probeObstacle(const Probe& probe, int obstacle, double m, ShapeDi
   const ObstacleModel& o = model_->obstacles[obstacle];
   bool found = false;
   ShapeDistance best;
-  for (dGeomID g : obstacle_geoms_[obstacle]) {
-    ShapeDistance d;
-    if (g && boxTarget(probe, g, o.type == ShapeType::kMesh, m, &d) && (!found || d.distance_mm < best.distance_mm)) {
-      best = d;
-      found = true;
-    }
-  }
+  found = boxTarget(probe, obstacle_geoms_[obstacle][0], o.type == ShapeType::kMesh, m, &best);
   const Vec3& h = probe.half_mm;
   for (int axis = 0; axis < 3; ++axis) {
     for (int k = 0; k < 4; ++k) {
@@ -860,12 +844,10 @@ bool OdeWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_
       }
       continue;
     }
-    if (rayHits(a_W, b_W, obstacle_geoms_[o][0], true)) return true;
+    if (rayHits(a_W, b_W, obstacle_geoms_[o][1], true)) return true;
     for (const Vec3& p : {a_W, b_W}) {
       ShapeDistance d;
-      for (dGeomID g : obstacle_geoms_[o]) {
-        if (roundGeom(p, p, 0.0, g, true, kTouch_mm, &d)) return true;
-      }
+      if (roundGeom(p, p, 0.0, obstacle_geoms_[o][0], true, kTouch_mm, &d)) return true;
     }
     if (model_->solid_meshes && ob.mesh->closed() && insideMesh(a_W, o)) return true;
   }

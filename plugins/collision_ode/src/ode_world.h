@@ -163,7 +163,7 @@ class OdeWorld final : public CollisionWorld {
   std::shared_ptr<const WorldModel> model_;
   std::vector<Probe> body_;  // the current poses
   dSpaceID space_ = nullptr;
-  std::vector<std::array<dGeomID, 2>> obstacle_geoms_;  // [1]: the reversed mesh, or null
+  std::vector<std::array<dGeomID, 2>> obstacle_geoms_;  // meshes: [0] two-sided, [1] as given (rays)
   std::vector<dGeomID> body_geoms_;                     // plain body shapes, for self pairs
   dGeomID probe_sphere_ = nullptr;
   dGeomID probe_capsule_ = nullptr;
