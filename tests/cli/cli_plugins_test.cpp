@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <sstream>
 
 #include "cli_process.h"
@@ -38,8 +39,11 @@ TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReason
   EXPECT_THAT(r.output, HasSubstr("ik plugins:"));
   EXPECT_THAT(r.output, HasSubstr("planner plugins:"));
   const std::string fixtures = fixtureFolder(0);
-  EXPECT_THAT(r.output, HasSubstr("dummy  1.0.0  test fixture: a world without obstacles  " + fixtures +
-                                  "/libnarrowgap_test_dummy_collision.so"));
+  // Name, version, summary and file in columns (their widths follow the longest entries).
+  const std::regex listed("\n  dummy +1\\.0\\.0 +test fixture: a world without obstacles +" +
+                          std::regex_replace(fixtures, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                          "/libnarrowgap_test_dummy_collision\\.so\n");
+  EXPECT_TRUE(std::regex_search(r.output, listed)) << r.output;
   EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_test_dummy_ik.so"));
   EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_test_dummy_planner.so"));
   EXPECT_THAT(r.output, HasSubstr("refused:"));

@@ -285,8 +285,10 @@ class AngleSearch {
       const double t = static_cast<double>(k) / params_.insertion_steps;
       const Eigen::VectorXd q_prev = q;
       q = predictManikinConfig(q, p_TS + t * (p_NS - p_TS), theta_rad, false, &R_hold);
-      if (k > 0) add(evaluator_.interpolatedDistance(q_prev, q, 2));
-      add(evaluator_.signedDistance(q).distance_mm);
+      // Distances beyond the least so far (or beyond contact) change neither
+      // the sum nor the least: the backend may stop looking there.
+      if (k > 0) add(evaluator_.interpolatedDistance(q_prev, q, 2, std::max(least, 0.0)));
+      add(evaluator_.signedDistance(q, std::max(least, 0.0)).distance_mm);
       configs.push_back(q);
       // Bound: the sum only falls; a sample already worse than the best at
       // this angle cannot replace it.
@@ -327,10 +329,12 @@ DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& m
   DenseCheck out;
   out.first_bad = motion.size();
   for (std::size_t k = 0; k < motion.size(); ++k) {
-    double d = eval.signedDistance(motion[k]).distance_mm;
+    // Bounded by the least distance so far: the least stays exact.
+    const double bound = std::max(out.min_distance_mm, 0.0);
+    double d = eval.signedDistance(motion[k], bound).distance_mm;
     if (k > 0 && d > 0.0) {
       const int substeps = eval.substepsFor(motion[k - 1], motion[k], kDenseStepMm);
-      d = std::min(d, eval.interpolatedDistance(motion[k - 1], motion[k], substeps));
+      d = std::min(d, eval.interpolatedDistance(motion[k - 1], motion[k], substeps, bound));
     }
     if (d <= 0.0) {
       out.first_bad = k;
@@ -381,8 +385,11 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
     // fingertip back sideways.
     double d_new = -1.0;
     if ((p_N - tip_new).norm() < remaining.norm() - 0.1) {
-      d_new = eval.signedDistance(q_new).distance_mm;
-      if (d_new > 0.0) d_new = std::min(d_new, eval.interpolatedDistance(q, q_new, eval.substepsFor(q, q_new, kDenseStepMm)));
+      const double bound = std::max(least, 0.0);  // the least stays exact, contacts are always seen
+      d_new = eval.signedDistance(q_new, bound).distance_mm;
+      if (d_new > 0.0) {
+        d_new = std::min(d_new, eval.interpolatedDistance(q, q_new, eval.substepsFor(q, q_new, kDenseStepMm), bound));
+      }
     }
     if (d_new <= 0.0) {
       step *= 0.5;

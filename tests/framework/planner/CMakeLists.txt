@@ -10,7 +10,8 @@ narrowgap_add_test(planner_study_test
   SOURCES study_run_test.cpp
   LIBRARIES narrowgap::framework nlohmann_json::nlohmann_json
   LABELS integration)
-add_dependencies(planner_study_test narrowgap_collision_fcl narrowgap_ik_ceres narrowgap_ik_gradient narrowgap_planner_ompl)
+add_dependencies(planner_study_test narrowgap_collision_fcl narrowgap_collision_ode narrowgap_ik_ceres narrowgap_ik_gradient
+                 narrowgap_planner_ompl)
 
 narrowgap_add_test(planner_benchmark_log_test
   SOURCES benchmark_log_test.cpp

@@ -155,7 +155,7 @@ void PrintTo(const StudyOnStack& p, std::ostream* os) { *os << p.study << " on "
 std::vector<StudyOnStack> everyStudyOnEveryStack() {
   std::vector<StudyOnStack> out;
   for (const char* study : {"engine_bay_pipes", "compression_fitting", "headlight_bulb"}) {
-    for (const char* collision : {"fcl"}) {
+    for (const char* collision : {"fcl", "ode"}) {
       for (const char* ik : {"ceres", "gradient"}) out.push_back({study, collision, ik});
     }
   }
