@@ -23,6 +23,7 @@ add_subdirectory(src/scene)
 add_subdirectory(src/study)
 add_subdirectory(src/plugin)
 add_subdirectory(src/planner)
+add_subdirectory(src/report)
 add_subdirectory(app)
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

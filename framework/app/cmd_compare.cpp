@@ -1,6 +1,7 @@
 // `narrowgap compare STUDY.yaml --stacks a/b/c,d/e/f [--runs N] [--out DIR] [--set KEY=VALUE ...]`
 #include <iostream>
 #include <memory>
+#include <unistd.h>
 
 #include "commands.h"
 #include "narrowgap/planner/study_runner.h"
@@ -27,6 +28,8 @@ int compareCommand(const CompareArguments& args) {
   settings.output_dir = resolveOutputDir(study, args.out);
   settings.quiet = args.quiet;
   settings.log = &std::cout;
+  settings.progress = &std::cerr;
+  settings.progress_terminal = isatty(STDERR_FILENO) != 0;
   compareStacks(study, registry, settings);
   return kExitPlanFound;
 }
@@ -44,7 +47,7 @@ Subcommand addCompareCommand(CLI::App& parent) {
   app->add_option("--runs", args->runs, "Seeds per stack: seed, seed + 1, ...")->check(CLI::Range(1, 1000000))->type_name("N");
   app->add_option("--out", args->out, "Output folder (default: the study's output.dir, else out/<study name>)")
       ->type_name("DIR");
-  app->add_flag("--quiet,-q", args->quiet, "No progress output");
+  app->add_flag("--quiet,-q", args->quiet, "No progress bar, no per-run lines, no table");
   return {app, [args] { return compareCommand(*args); }};
 }
 

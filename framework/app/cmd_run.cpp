@@ -1,6 +1,7 @@
 // `narrowgap run STUDY.yaml [--out DIR] [--set KEY=VALUE ...] [--quiet]`
 #include <iostream>
 #include <memory>
+#include <unistd.h>
 
 #include "commands.h"
 #include "narrowgap/planner/study_runner.h"
@@ -24,6 +25,8 @@ int runCommand(const RunArguments& args) {
   settings.output_dir = resolveOutputDir(study, args.out);
   settings.quiet = args.quiet;
   settings.log = &std::cout;
+  settings.progress = &std::cerr;
+  settings.progress_terminal = isatty(STDERR_FILENO) != 0;
   const RunOutcome outcome = runStudy(study, registry, settings);
   const std::filesystem::path folder = outcome.output_dir.empty() ? settings.output_dir : outcome.output_dir;
   switch (outcome.status) {
@@ -48,7 +51,7 @@ Subcommand addRunCommand(CLI::App& parent) {
   addStudyArguments(*app, args->study_file, args->overrides);
   app->add_option("--out", args->out, "Result folder (default: the study's output.dir, else out/<study name>)")
       ->type_name("DIR");
-  app->add_flag("--quiet,-q", args->quiet, "No progress or summary");
+  app->add_flag("--quiet,-q", args->quiet, "No progress bar, no summary");
   return {app, [args] { return runCommand(*args); }};
 }
 

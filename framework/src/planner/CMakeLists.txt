@@ -2,6 +2,7 @@ target_sources(narrowgap_framework PRIVATE
   compare.cpp
   insertion_planner.cpp
   path_resampling.cpp
+  progress.cpp
   pose_evaluator.cpp
   result_writer.cpp
   study_runner.cpp

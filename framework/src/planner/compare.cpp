@@ -11,12 +11,15 @@
 #include <sstream>
 
 #include "narrowgap/error.h"
+#include "narrowgap/planner/progress.h"
 #include "narrowgap/planner/study_runner.h"
+#include "narrowgap/report/html_report.h"
 
 namespace narrowgap {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
 
 struct StackName {
   std::string collision, ik, planner;
@@ -52,6 +55,7 @@ Study withStack(const Study& study, const StackName& stack, std::uint64_t seed) 
 
 struct RunRow {
   std::string stack;
+  std::string folder;  // the run's result folder, relative to the comparison's
   std::uint64_t seed = 0;
   std::string status;
   std::string reason;
@@ -103,6 +107,11 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
 
   std::vector<RunRow> rows;
   json table = json::array();
+  std::ostream* progress = settings.quiet ? nullptr : settings.progress;
+  // On a terminal each run's angle bar names the run; plain logs get a line per quarter of the runs too.
+  ProgressBar bar(settings.progress_terminal ? nullptr : progress, false, "compare runs");
+  const int all_runs = static_cast<int>(stacks.size()) * settings.runs;
+  int runs_done = 0;
   for (const StackName& stack : stacks) {
     std::vector<double> times, depths, goal_clearances, min_clearances;
     int successes = 0;
@@ -111,8 +120,11 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
       const Study s = withStack(study, stack, seed);
       RunSettings run;
       run.output_dir = settings.output_dir / stack.folder() / ("seed" + std::to_string(seed));
-      run.quiet = true;
-      RunRow row{stack.label(), seed, "error", "", 0.0, {}, {}, {}};
+      run.progress = progress;
+      run.progress_terminal = settings.progress_terminal;
+      run.progress_label = "run " + std::to_string(runs_done + 1) + "/" + std::to_string(all_runs) + " " + stack.label() +
+                           " seed " + std::to_string(seed) + ": ";
+      RunRow row{stack.label(), (fs::path(stack.folder()) / ("seed" + std::to_string(seed))).generic_string(), seed, "error", "", 0.0, {}, {}, {}};
       const auto start = std::chrono::steady_clock::now();
       try {
         runStudy(s, registry, run);
@@ -138,6 +150,7 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
         if (row.min_clearance) min_clearances.push_back(*row.min_clearance);
       }
       rows.push_back(row);
+      bar.update(++runs_done, all_runs, "(" + stack.label() + " seed " + std::to_string(seed) + ": " + row.status + ")");
     }
     table.push_back({{"stack", stack.label()},
                      {"runs", settings.runs},
@@ -162,15 +175,18 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
                     {"time_s", r.time_s},
                     {"insertion_depth", r.depth ? json(*r.depth) : json(nullptr)},
                     {"goal_clearance", r.goal_clearance ? json(*r.goal_clearance) : json(nullptr)},
-                    {"min_clearance", r.min_clearance ? json(*r.min_clearance) : json(nullptr)}});
+                    {"min_clearance", r.min_clearance ? json(*r.min_clearance) : json(nullptr)},
+                    {"result_dir", r.folder},
+                    {"report", fs::exists(settings.output_dir / r.folder / "report.html") ? json(r.folder + "/report.html") : json(nullptr)}});
     std::string reason = r.reason;
     std::replace(reason.begin(), reason.end(), '"', '\'');
     csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth) << ','
         << opt(r.goal_clearance) << ',' << opt(r.min_clearance) << ",\"" << reason << "\"\n";
   }
-  std::ofstream(settings.output_dir / "comparison.json") << json{{"study", study.name}, {"stacks", table}, {"runs", runs}}.dump(2)
-                                                         << "\n";
+  const json comparison = {{"study", study.name}, {"stacks", table}, {"runs", runs}};
+  std::ofstream(settings.output_dir / "comparison.json") << comparison.dump(2) << "\n";
   std::ofstream(settings.output_dir / "comparison.csv") << csv.str();
+  std::ofstream(settings.output_dir / "comparison.html", std::ios::binary) << comparisonHtml(comparison);
 
   if (log) {
     std::ostringstream out;
@@ -182,7 +198,8 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
           << cell(t["time_s"], 3) << std::setw(26) << cell(t["insertion_depth"], 1) << std::setw(26)
           << cell(t["goal_clearance"], 2) << cell(t["min_clearance"], 2) << "\n";
     }
-    *log << out.str() << "table: " << (settings.output_dir / "comparison.json").string() << ", comparison.csv\n";
+    *log << out.str() << "table: " << (settings.output_dir / "comparison.json").string()
+         << ", comparison.csv, comparison.html\n";
   }
 }
 

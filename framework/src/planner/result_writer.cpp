@@ -9,6 +9,9 @@
 
 #include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/planner/pose_evaluator.h"
+#include "narrowgap/report/gltf_writer.h"
+#include "narrowgap/report/html_report.h"
+#include "narrowgap/report/viewer_data.h"
 
 namespace narrowgap {
 namespace {
@@ -148,6 +151,50 @@ std::string trajectoryCsv(const ManikinModel& model, Side side, const std::vecto
   return csv.str();
 }
 
+// The motions the report shows: every alternative of the chosen plan, best
+// first; with none, the initial configuration standing still.
+std::vector<ViewerMotion> viewerMotions(const PreparedStudy& prepared, const RunRecord& record, Side side) {
+  std::vector<ViewerMotion> out;
+  if (record.chosen >= 0) {
+    const HandPlan& plan = record.hands[record.chosen];
+    for (std::size_t i = 0; i < plan.alternatives.size(); ++i) {
+      const Motion& m = plan.alternatives[i];
+      std::ostringstream label;
+      label << "\u03b8 = " << m.theta_deg << "\u00b0" << (i == 0 ? " (reported)" : "");
+      out.push_back({label.str(), m.configurations});
+    }
+  }
+  if (out.empty()) {
+    const auto q_I = record.q_I.find(side);
+    out.push_back({"initial configuration (no motion planned)",
+                   {q_I != record.q_I.end() ? q_I->second : prepared.q_standing}});
+  }
+  return out;
+}
+
+// result.glb and report.html, from the same motions.
+void writeViews(const std::filesystem::path& dir, const Study& study, const PreparedStudy& prepared,
+                const RunRecord& record, const json& result, Side side, CollisionWorld& world) {
+  ViewerContent view;
+  view.model = prepared.model.get();
+  view.scene = prepared.scene.get();
+  view.world = &world;
+  view.side = side;
+  view.motions = viewerMotions(prepared, record, side);
+  const auto waypoints = record.waypoints.find(side);
+  if (waypoints != record.waypoints.end()) view.path_W = waypoints->second;
+  view.gap = study.task.gap;
+  writeText(dir / "report.html", reportHtml(result, viewerJson(view)));
+
+  GltfContent gltf;
+  gltf.scene = view.scene;
+  gltf.model = view.model;
+  gltf.motion = view.motions.front().configurations;
+  gltf.path_W = view.path_W;
+  gltf.gap = view.gap;
+  writeText(dir / "result.glb", glbFile(gltf));
+}
+
 }  // namespace
 
 json resultJson(const Study& study, const PreparedStudy& prepared, const RunRecord& record) {
@@ -232,7 +279,8 @@ void writeResultFolder(const std::filesystem::path& dir, const Study& study, con
   const fs::path scratch = parent / ("." + dir.filename().string() + ".partial-" + std::to_string(entropy()));
   fs::create_directories(scratch);
   try {
-    writeText(scratch / "result.json", resultJson(study, prepared, record).dump(2) + "\n");
+    const json result = resultJson(study, prepared, record);
+    writeText(scratch / "result.json", result.dump(2) + "\n");
     std::vector<Eigen::VectorXd> motion;
     Side side = prepared.hands.front();
     if (record.chosen >= 0 && !record.hands[record.chosen].alternatives.empty()) {
@@ -243,6 +291,7 @@ void writeResultFolder(const std::filesystem::path& dir, const Study& study, con
     PoseEvaluator eval(prepared.model, *world);
     writeText(scratch / "trajectory.csv", trajectoryCsv(*prepared.model, side, motion, eval));
     writeText(scratch / "study.effective.yaml", effectiveStudyYaml(study));
+    writeViews(scratch, study, prepared, record, result, side, *world);
     fs::remove_all(dir);
     fs::rename(scratch, dir);
   } catch (...) {

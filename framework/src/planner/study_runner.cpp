@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
-#include <unistd.h>
 #include <ostream>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/planner/insertion_planner.h"
 #include "narrowgap/planner/path_resampling.h"
+#include "narrowgap/planner/progress.h"
 #include "narrowgap/planner/result_writer.h"
 #include "narrowgap/planner/study_setup.h"
 
@@ -133,18 +133,10 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
     inputs.side = side;
     inputs.q_I = *q_I;
     inputs.waypoints = record.waypoints[side];
-    if (log) {
-      // A live line on a terminal; one line when the sweep ends otherwise.
-      const bool live = log == &std::cerr && isatty(STDERR_FILENO);
-      inputs.progress = [log, side, live](int done, int all) {
-        if (live) {
-          *log << "\r" << sideName(side) << " hand: wrist angle " << done << "/" << all << (done == all ? "\n" : "")
-               << std::flush;
-        } else if (done == all) {
-          *log << sideName(side) << " hand: " << all << " wrist angles searched\n";
-        }
-      };
-    }
+    std::ostream* progress = settings.quiet ? nullptr : settings.progress;
+    ProgressBar bar(progress, settings.progress_terminal,
+                    settings.progress_label + sideName(side) + " hand, wrist angles");
+    if (progress) inputs.progress = [&bar](int done, int all) { bar.update(done, all); };
     HandPlan plan = planInsertion(inputs);
     stage_sum.trace_s += plan.times.trace_s;
     stage_sum.sampling_s += plan.times.sampling_s;

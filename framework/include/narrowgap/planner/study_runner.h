@@ -17,8 +17,11 @@ enum class RunStatus { kSuccess, kNoPlan, kError };
 
 struct RunSettings {
   std::filesystem::path output_dir;  // where the result folder goes (already resolved by the caller)
-  bool quiet = false;                // no progress or summary on `log`
-  std::ostream* log = nullptr;       // progress and the one-screen summary; null for none
+  bool quiet = false;                // no progress or summary
+  std::ostream* log = nullptr;       // the one-screen summary; null for none
+  std::ostream* progress = nullptr;  // progress of the angle sweep (standard error); null for none
+  bool progress_terminal = false;    // `progress` is a terminal: a bar redrawn in place, else plain lines
+  std::string progress_label;        // put before each progress line, e.g. the compare run
 };
 
 struct RunOutcome {
@@ -34,7 +37,7 @@ struct RunOutcome {
 void validateStudy(const Study& study, const PluginRegistry& registry);
 
 // Validates, plans and writes the result folder (result.json, trajectory.csv,
-// study.effective.yaml). Throws InputError for bad input, before anything is
+// study.effective.yaml, result.glb, report.html). Throws InputError for bad input, before anything is
 // written; "no plan" is an outcome, with its reason in the result folder.
 RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const RunSettings& settings);
 
@@ -44,6 +47,8 @@ struct CompareSettings {
   std::filesystem::path output_dir;  // comparison.json, comparison.csv and one folder per run
   bool quiet = false;
   std::ostream* log = nullptr;       // the table is printed here
+  std::ostream* progress = nullptr;  // progress over the runs and their angle sweeps; null for none
+  bool progress_terminal = false;    // as in RunSettings
 };
 
 // Runs the study on each stack, `runs` seeds each, and writes the table.

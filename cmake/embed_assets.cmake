@@ -1,0 +1,23 @@
+# cmake -DOUTPUT=<file.cpp> -DASSETS=<name=file;...> -P embed_assets.cmake
+# Writes a C++ source defining one std::string_view per asset, holding the
+# file's bytes as a raw string literal (namespace narrowgap::report_assets).
+set(delimiter "ngasset")
+set(text "// Generated from the report's asset files by cmake/embed_assets.cmake; do not edit.\n")
+string(APPEND text "#include <string_view>\n\nnamespace narrowgap::report_assets {\n")
+foreach(pair IN LISTS ASSETS)
+  string(FIND "${pair}" "=" at)
+  string(SUBSTRING "${pair}" 0 ${at} name)
+  math(EXPR from "${at} + 1")
+  string(SUBSTRING "${pair}" ${from} -1 file)
+  file(READ "${file}" content)
+  string(FIND "${content}" ")${delimiter}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} contains the raw string delimiter )${delimiter}\"")
+  endif()
+  string(APPEND text "extern const std::string_view ${name};\n")
+  string(APPEND text "const std::string_view ${name} = R\"${delimiter}(${content})${delimiter}\";\n")
+endforeach()
+string(APPEND text "\n}  // namespace narrowgap::report_assets\n")
+file(WRITE "${OUTPUT}.tmp" "${text}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")

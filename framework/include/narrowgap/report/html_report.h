@@ -1,0 +1,17 @@
+// report.html and comparison.html: one self-contained page each (three.js,
+// the page's scripts and its data inlined), which opens from disk with no
+// network. The pages' sources are framework/src/report/assets/.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+namespace narrowgap {
+
+// `result` is the result.json document, `viewer` what viewerJson() made.
+std::string reportHtml(const nlohmann::json& result, const nlohmann::json& viewer);
+
+// `comparison` is the comparison.json document.
+std::string comparisonHtml(const nlohmann::json& comparison);
+
+}  // namespace narrowgap
