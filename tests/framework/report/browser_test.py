@@ -12,6 +12,7 @@ Python 3 standard library only.
 """
 import argparse
 import base64
+import fcntl
 import json
 import os
 import shutil
@@ -36,9 +37,11 @@ class Browser:
         to_child_r, self.to_child = os.pipe()
         self.from_child, from_child_w = os.pipe()
 
-        def wire():  # in the child, before exec: the pipe ends become fds 3 and 4
-            os.dup2(to_child_r, 3)
-            os.dup2(from_child_w, 4)
+        def wire():  # in the child, before exec: the pipe ends become fds 3 and 4 (inheritable)
+            high_r = fcntl.fcntl(to_child_r, fcntl.F_DUPFD, 10)  # out of the way of 3 and 4 first
+            high_w = fcntl.fcntl(from_child_w, fcntl.F_DUPFD, 10)
+            os.dup2(high_r, 3)
+            os.dup2(high_w, 4)
 
         args = [binary, "--headless=new", "--no-sandbox", "--remote-debugging-pipe", "--user-data-dir=" + profile,
                 "--no-first-run", "--no-default-browser-check", "--disable-extensions", "--hide-scrollbars",

@@ -82,7 +82,7 @@
     text(axis, 12, (m.t + H - m.b) / 2, o.y.label || '', { 'text-anchor': 'middle', transform: 'rotate(-90 12 ' + (m.t + H - m.b) / 2 + ')' });
     (o.hlines || []).forEach(function (h) {
       el('line', { x1: m.l, x2: W - m.r, y1: Y(h.y), y2: Y(h.y), stroke: h.color, 'stroke-dasharray': h.dash || '', 'stroke-width': 1.2 }, svg);
-      if (h.label) text(svg, W - m.r - 4, Y(h.y) - 4, h.label, { 'text-anchor': 'end', fill: h.color });
+      if (h.label) text(svg, m.l + 4, Y(h.y) - 4, h.label, { 'text-anchor': 'start', fill: h.color });
     });
     const plot = el('g', {}, svg);
     let legendX = m.l;

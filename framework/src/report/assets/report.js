@@ -40,10 +40,10 @@
     ['total time', result.timing && result.timing.total !== undefined ? num(result.timing.total, 2) + ' s' : undefined]
   ]);
   const p = result.parameters || {};
-  rows($('parameters'), Object.keys(p).map(function (k) {
+  $('parameters').innerHTML = Object.keys(p).map(function (k) {
     const v = p[k];
-    return [k, esc(typeof v === 'object' ? Object.keys(v).map(function (j) { return j + ' ' + v[j]; }).join(', ') : v)];
-  }));
+    return '<div><span>' + esc(k) + '</span>' + esc(typeof v === 'object' ? Object.keys(v).map(function (j) { return j + ' ' + v[j]; }).join(', ') : v) + '</div>';
+  }).join('');
 
   // --- 3D view ----------------------------------------------------------------
   const viewer = new NGViewer($('viewer'), vdata, result);
@@ -62,7 +62,16 @@
     '<div><span class="sw" style="background:#b25e09"></span>p_TS \u2192 p_NS &nbsp;<span class="sw" style="background:#1a7f37;opacity:.5"></span>gap region</div>';
 
   let clearanceChart = null;
-  function shapeName(s) { return vdata.shapes[s].link + ' (' + vdata.shapes[s].shape + ')'; }
+  // "RightHand capsule 3": several shapes share a link (the fingers on the hand), so number them.
+  const shapeNames = (function () {
+    const seen = {};
+    return vdata.shapes.map(function (s) {
+      const key = s.link + ' ' + s.shape;
+      seen[key] = (seen[key] || 0) + 1;
+      return key + ' ' + seen[key];
+    });
+  })();
+  function shapeName(s) { return shapeNames[s]; }
 
   function showFrame(k) {
     viewer.setFrame(k);

@@ -78,6 +78,7 @@
     scene.add(grid);
 
     this.obstacleMaterial = new THREE.MeshStandardMaterial({ color: 0x8d96a3, roughness: 0.75, metalness: 0.05, side: THREE.DoubleSide, flatShading: true });
+    this.edgeMaterial = new THREE.LineBasicMaterial({ color: 0x5b6472, transparent: true, opacity: 0.5 });
     this.obstacles = new THREE.Group();
     const self = this;
     data.obstacles.forEach(function (o) {
@@ -85,8 +86,10 @@
       mesh.matrixAutoUpdate = false;
       mesh.matrix.fromArray(o.matrix);
       mesh.name = o.name;
-      const edges = new THREE.LineSegments(new THREE.EdgesGeometry(mesh.geometry, 30), new THREE.LineBasicMaterial({ color: 0x5b6472, transparent: true, opacity: 0.5 }));
-      mesh.add(edges);
+      const edgeGeometry = new THREE.EdgesGeometry(mesh.geometry, 30);
+      if (edgeGeometry.attributes.position.count > 0) {  // smooth shapes have none
+        mesh.add(new THREE.LineSegments(edgeGeometry, self.edgeMaterial));
+      }
       self.obstacles.add(mesh);
     });
     scene.add(this.obstacles);
@@ -208,8 +211,16 @@
   };
 
   Viewer.prototype.frameAll = function () {
-    const box = new THREE.Box3().setFromObject(this.obstacles);
-    this.shapes.forEach(function (m) { box.expandByObject(m); });
+    // From each mesh's own bounding box: three r111's Box3.expandByObject turns empty geometry into NaN.
+    const box = new THREE.Box3();
+    const add = function (mesh) {
+      mesh.updateMatrixWorld(true);
+      mesh.geometry.computeBoundingBox();
+      if (!mesh.geometry.boundingBox.isEmpty()) box.union(mesh.geometry.boundingBox.clone().applyMatrix4(mesh.matrixWorld));
+    };
+    this.obstacles.children.forEach(add);
+    this.shapes.forEach(add);
+    if (box.isEmpty()) box.set(new THREE.Vector3(-1000, -1000, 0), new THREE.Vector3(1000, 1000, 2000));
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const d = sphere.radius / Math.sin(this.camera.fov / 2 * Math.PI / 180) * 0.9;
     this.look(sphere.center, d, new THREE.Vector3(-0.55, -0.75, 0.45).normalize());
