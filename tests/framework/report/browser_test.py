@@ -267,17 +267,44 @@ def check_report(page, folder, out, tag, checks, planned):
     checks.expect(not problems, f"{tag}: no console errors, exceptions or network requests")
 
 
+def screenshot_only(binary, report, png):
+    profile = tempfile.mkdtemp(prefix="narrowgap-chromium-")
+    browser = Browser(binary, profile)
+    try:
+        page = Page(browser, 1400, 1000)
+        page.open(report)
+        page.eval("document.getElementById('frame-gap').click()")
+        # The top of the page: the header, the 3D view with the summary, and the two charts.
+        bottom = page.eval("document.querySelector('.chart-panel').getBoundingClientRect().bottom + scrollY + 14")
+        data = base64.b64decode(page.cmd("Page.captureScreenshot", {
+            "format": "png", "captureBeyondViewport": True,
+            "clip": {"x": 0, "y": 0, "width": 1400, "height": bottom, "scale": 1}})["data"])
+        with open(png, "wb") as f:
+            f.write(data)
+    finally:
+        browser.close()
+        shutil.rmtree(profile, ignore_errors=True)
+    print(f"wrote {png}")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--narrowgap", required=True)
-    ap.add_argument("--source", required=True, help="the source tree, for the shipped studies")
-    ap.add_argument("--out", required=True, help="result folders and screenshots go here")
+    ap.add_argument("--narrowgap")
+    ap.add_argument("--source", help="the source tree, for the shipped studies")
+    ap.add_argument("--out", help="result folders and screenshots go here")
     ap.add_argument("--chromium", default=os.environ.get("NARROWGAP_CHROMIUM", ""))
+    ap.add_argument("--screenshot", nargs=2, metavar=("REPORT_HTML", "PNG"),
+                    help="only take a screenshot of a report, as for the README, and check nothing")
     args = ap.parse_args()
     binary = args.chromium or next((shutil.which(n) for n in ("chromium", "chromium-browser", "google-chrome") if shutil.which(n)), None)
     if not binary:
         print("SKIPPED: no Chromium found (install Debian's chromium: scripts/packages.txt), the browser checks did not run")
         return SKIP
+    if args.screenshot:
+        return screenshot_only(binary, *args.screenshot)
+    if not (args.narrowgap and args.source and args.out):
+        ap.error("--narrowgap, --source and --out are required")
     out = os.path.abspath(args.out)
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)

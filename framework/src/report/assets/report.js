@@ -55,7 +55,7 @@
     select.appendChild(o);
   });
   $('viewer-legend').innerHTML =
-    '<div><span class="sw" style="background:#ddb892"></span>manikin, <span class="sw" style="background:#e8a26a"></span>hand; clearance' +
+    '<div><span class="sw" style="background:#e6c7a3"></span>manikin, <span class="sw" style="background:#f0a868"></span>hand; clearance' +
     '<span class="ramp"></span>0 to 20 mm</div>' +
     '<div><span class="sw" style="background:#1f6feb"></span>sphere path &amp; waypoints' +
     ' &nbsp;<span class="sw" style="background:#d61f69"></span>fingertip</div>' +
@@ -96,7 +96,7 @@
     const m = viewer.motion;
     const least = m.least_clearance.map(function (v, k) { return [k, v]; });
     clearanceChart = NG.chart($('clearance-chart'), {
-      width: 640, height: 230, ariaLabel: 'least clearance per configuration',
+      width: 640, height: 330, ariaLabel: 'least clearance per configuration',
       x: { label: 'configuration along the motion', min: 0, max: Math.max(1, least.length - 1) },
       y: { label: 'clearance (mm)', includeZero: true },
       hlines: [{ y: 0, color: '#cf222e', label: 'contact' }],
@@ -146,7 +146,7 @@
   $('alternatives').innerHTML = alts.length
     ? '<tr><th>#</th><th>\u03b8</th><th>success</th><th>depth mm</th><th>goal clearance mm</th><th>least clearance mm</th><th>negDistSum mm</th></tr>' +
       alts.map(function (a, i) {
-        return '<tr class="clickable" data-index="' + i + '"><td>' + (i + 1) + (i === 0 ? ' (reported)' : '') + '</td><td>' + num(a.theta, 0) + '\u00b0</td><td>' +
+        return '<tr class="clickable" data-index="' + i + '"><td class="nowrap">' + (i + 1) + (i === 0 ? ' (reported)' : '') + '</td><td>' + num(a.theta, 0) + '\u00b0</td><td>' +
           yes(a.success) + '</td><td>' + num(a.insertion_depth) + '</td><td>' + num(a.goal_clearance, 2) + '</td><td>' +
           num(a.min_signed_distance, 2) + '</td><td>' + num(a.neg_dist_sum, 1) + '</td></tr>';
       }).join('')

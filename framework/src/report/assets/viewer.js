@@ -4,7 +4,7 @@
 // World frame as in the study: mm, z up.
 (function () {
   'use strict';
-  const SKIN = new THREE.Color(0xddb892), HAND = new THREE.Color(0xe8a26a);
+  const SKIN = new THREE.Color(0xe6c7a3), HAND = new THREE.Color(0xf0a868);
   // Clearance colour ramp, mm: penetration magenta, contact red, then orange, then the shape's own colour.
   const RAMP = [[-1, new THREE.Color(0xd61f69)], [0, new THREE.Color(0xf03c24)], [5, new THREE.Color(0xf59e0b)], [20, null]];
 
@@ -43,7 +43,7 @@
     ctx.fillStyle = color;
     ctx.fillText(textValue, 8, 29);
     const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(canvas), depthTest: false, sizeAttenuation: false }));
-    sprite.scale.set(0.0009 * canvas.width, 0.0009 * canvas.height, 1);
+    sprite.scale.set(0.0007 * canvas.width, 0.0007 * canvas.height, 1);
     sprite.center.set(-0.08, -0.3);
     sprite.renderOrder = 10;
     return sprite;
@@ -65,8 +65,8 @@
     const camera = new THREE.PerspectiveCamera(40, w / h, 5, 50000);
     camera.up.set(0, 0, 1);
     this.camera = camera;
-    scene.add(new THREE.HemisphereLight(0xffffff, 0x8d8d8d, 0.75));
-    const sun = new THREE.DirectionalLight(0xffffff, 0.55);
+    scene.add(new THREE.HemisphereLight(0xffffff, 0xa0a4aa, 1.0));
+    const sun = new THREE.DirectionalLight(0xffffff, 0.6);
     sun.position.set(-1, -0.6, 1.6);
     scene.add(sun);
     camera.add(new THREE.PointLight(0xffffff, 0.25));
@@ -240,9 +240,15 @@
     if (r.p_T && r.p_NS) {  // look across the insertion, slightly from above
       const ins = new THREE.Vector3().fromArray(r.p_NS).sub(new THREE.Vector3().fromArray(r.p_T)).normalize();
       const side = new THREE.Vector3().crossVectors(ins, new THREE.Vector3(0, 0, 1));
-      if (side.lengthSq() > 1e-6) dir.copy(side.normalize()).addScaledVector(ins, -0.6).add(new THREE.Vector3(0, 0, 0.5));
+      if (side.lengthSq() > 1e-6) {
+        side.normalize();
+        // From the side the hand came from (p_I's), a little behind and well above: the hand does not hide the gap.
+        const p_I = r.sphere_path && r.sphere_path.p_I;
+        if (p_I && side.dot(new THREE.Vector3().fromArray(p_I).sub(center)) < 0) side.negate();
+        dir.copy(side).addScaledVector(ins, -0.5).add(new THREE.Vector3(0, 0, 0.9));
+      }
     }
-    this.look(center, Math.max(180, 5 * size), dir.normalize());
+    this.look(center, Math.max(250, 8 * size), dir.normalize());
   };
 
   Viewer.prototype.resize = function () {
