@@ -38,7 +38,7 @@ SceneGeometry testScene() {
   return scene;
 }
 
-struct Fixture : ::testing::Test {
+struct GltfWriter : ::testing::Test {
   std::shared_ptr<const ManikinModel> model = buildDefaultManikin(1755.0);
   SceneGeometry scene = testScene();
   GltfContent content;
@@ -62,7 +62,7 @@ struct Fixture : ::testing::Test {
   }
 };
 
-TEST_F(Fixture, WritesAValidGlb) {
+TEST_F(GltfWriter, WritesAValidGlb) {
   const std::string glb = glbFile(content);
   const auto errors = validateGlb(glb);
   for (const auto& e : errors) ADD_FAILURE() << e;
@@ -75,7 +75,7 @@ TEST_F(Fixture, WritesAValidGlb) {
   EXPECT_EQ(doc["scenes"][0]["nodes"].size(), 1u);
 }
 
-TEST_F(Fixture, AStillPoseHasNoAnimation) {
+TEST_F(GltfWriter, AStillPoseHasNoAnimation) {
   content.motion.resize(1);
   content.gap.reset();
   content.path_W.clear();
@@ -85,7 +85,7 @@ TEST_F(Fixture, AStillPoseHasNoAnimation) {
   EXPECT_FALSE(test::parseGlb(glb, ignored).doc.contains("animations"));
 }
 
-TEST_F(Fixture, RejectsMissingInputs) {
+TEST_F(GltfWriter, RejectsMissingInputs) {
   GltfContent empty = content;
   empty.motion.clear();
   EXPECT_THROW(glbFile(empty), std::invalid_argument);
@@ -96,7 +96,7 @@ TEST_F(Fixture, RejectsMissingInputs) {
 
 // The nodes' animated local poses, composed down the tree, give every shape
 // the world pose forward kinematics gives it, at every key.
-TEST_F(Fixture, AnimationReproducesForwardKinematics) {
+TEST_F(GltfWriter, AnimationReproducesForwardKinematics) {
   std::vector<std::string> errors;
   const test::GlbFile file = test::parseGlb(glbFile(content), errors);
   ASSERT_TRUE(errors.empty());
@@ -140,7 +140,7 @@ TEST_F(Fixture, AnimationReproducesForwardKinematics) {
 }
 
 // The validator is not a rubber stamp: each broken file is caught.
-TEST_F(Fixture, ValidatorCatchesBrokenFiles) {
+TEST_F(GltfWriter, ValidatorCatchesBrokenFiles) {
   const std::string glb = glbFile(content);
   std::vector<std::string> errors;
   test::GlbFile file = test::parseGlb(glb, errors);

@@ -1,6 +1,7 @@
 // The result folder of a run (the contract of STUDY_FORMAT.md): result.json,
-// trajectory.csv and study.effective.yaml, written to a scratch folder and
-// moved into place whole, so a failed run never leaves half a result.
+// trajectory.csv, study.effective.yaml, and for people report.html and
+// result.glb (framework/src/report), written to a scratch folder and moved
+// into place whole, so a failed run never leaves half a result.
 #pragma once
 
 #include <filesystem>

@@ -102,7 +102,7 @@
           if (s.symbol === 'cross') {
             el('path', { d: 'M-4,-4L4,4M-4,4L4,-4', stroke: color, 'stroke-width': 2 }, g);
           } else {
-            el('circle', { r: 3.5, fill: color }, g);
+            el('circle', { r: 4.5, fill: color, stroke: "#fff", "stroke-width": 1 }, g);
           }
           if (s.titles) el('title', {}, g).textContent = s.titles[i];
         });
