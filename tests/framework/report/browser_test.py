@@ -247,6 +247,12 @@ def check_report(page, folder, out, tag, checks, planned):
         checks.expect(shot_start != shot_end, f"{tag}: the two viewer screenshots differ")
         checks.expect(page.eval("document.getElementById('frame-label').textContent").startswith(f"configuration {frames} of"),
                       f"{tag}: the frame label follows the scrubber")
+        page.eval("(() => { const s = document.getElementById('scrubber'); s.value = 0; s.dispatchEvent(new Event('input'));"
+                  " document.getElementById('play').click(); })()")
+        played = page.eval("new Promise(r => setTimeout(() => { const v = Number(document.getElementById('scrubber').value);"
+                           " document.getElementById('play').click(); r(v); }, 400))")
+        checks.expect(played > 0, f"{tag}: Play advances along the motion (at configuration {played + 1} after 0.4 s)")
+        page.eval("(() => { const s = document.getElementById('scrubber'); s.value = s.max; s.dispatchEvent(new Event('input')); })()")
         page.eval("document.getElementById('frame-gap').click()")
         gap = page.eval(CANVAS_STATS)
         page.screenshot(os.path.join(out, f"{tag}-viewer-gap.png"), ".viewer-panel")
