@@ -5,6 +5,11 @@ narrowgap_add_test(report_gltf_test
   LIBRARIES narrowgap::framework nlohmann_json::nlohmann_json Eigen3::Eigen
   LABELS unit)
 
+narrowgap_add_test(report_html_test
+  SOURCES report_html_test.cpp
+  LIBRARIES narrowgap::framework nlohmann_json::nlohmann_json Eigen3::Eigen
+  LABELS unit)
+
 # report.html and comparison.html in headless Chromium (skipped, exit 77, when
 # no Chromium is installed; CI installs it). Screenshots stay in
 # <build>/test-out/report-browser.

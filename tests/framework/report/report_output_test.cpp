@@ -1,6 +1,6 @@
 // What `narrowgap run` adds to the result folder for people: report.html and
 // result.glb, for a planned study and for one with no plan; the page's
-// embedded data is result.json itself; and the progress bar's two modes.
+// embedded data is result.json itself.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +9,6 @@
 #include <sstream>
 
 #include "glb_validator.h"
-#include "narrowgap/planner/progress.h"
 #include "narrowgap/planner/study_runner.h"
 #include "narrowgap/report/html_report.h"
 #include "narrowgap/report/viewer_data.h"
@@ -127,43 +126,6 @@ TEST(ReportOutput, NoPlanStillHasReportAndGlb) {
   for (const auto& entry : fs::directory_iterator(run.dir.parent_path())) {
     EXPECT_EQ(entry.path().filename().string().find(".narrow_slot.partial"), std::string::npos) << "scratch folder left";
   }
-}
-
-TEST(ReportHtml, DataThatLooksLikeMarkupStaysData) {
-  const json result = {{"study", "a</script><script>alert(1)</script>"}, {"status", "success"}};
-  const std::string html = reportHtml(result, json{{"motions", json::array()}});
-  EXPECT_EQ(html.find("</script><script>alert"), std::string::npos);
-  EXPECT_EQ(embeddedData(html)["result"], result);
-  const json comparison = {{"study", "s"}, {"stacks", json::array()}, {"runs", json::array()}};
-  const std::string page = comparisonHtml(comparison);
-  EXPECT_EQ(embeddedData(page), comparison);
-  EXPECT_EQ(page.find("<!--narrowgap:"), std::string::npos);
-}
-
-TEST(ProgressBar, RedrawsOneLineOnATerminal) {
-  std::ostringstream out;
-  ProgressBar bar(&out, true, "right hand, wrist angles");
-  for (int k = 1; k <= 37; ++k) bar.update(k, 37);
-  const std::string text = out.str();
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\r'), 37);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << "one newline, when done";
-  EXPECT_NE(text.find("[" + std::string(30, '#') + "] 37/37"), std::string::npos) << text;
-}
-
-TEST(ProgressBar, PlainLinesOtherwise) {
-  std::ostringstream out;
-  ProgressBar bar(&out, false, "compare runs");
-  for (int k = 1; k <= 37; ++k) bar.update(k, 37, "x");
-  const std::string text = out.str();
-  EXPECT_EQ(text.find('\r'), std::string::npos);
-  EXPECT_LE(std::count(text.begin(), text.end(), '\n'), 5) << text;
-  EXPECT_NE(text.find("compare runs 37/37 x\n"), std::string::npos) << text;
-  std::ostringstream none;
-  ProgressBar silent(nullptr, true, "quiet");
-  silent.update(1, 2);  // writes nowhere, and does not crash
-  ProgressBar empty(&none, false, "nothing to do");
-  empty.update(0, 0);
-  EXPECT_TRUE(none.str().empty());
 }
 
 }  // namespace

@@ -1,0 +1,104 @@
+// The pages' assembly (data kept as data, no template marker left), the
+// viewer's data against forward kinematics, and the progress bar's two modes;
+// no plugin needed.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "narrowgap/manikin/builder.h"
+#include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/planner/progress.h"
+#include "narrowgap/report/html_report.h"
+#include "narrowgap/report/viewer_data.h"
+
+namespace narrowgap {
+namespace {
+
+using nlohmann::json;
+
+json embeddedData(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"narrowgap-data\">";
+  const std::size_t from = html.find(open);
+  if (from == std::string::npos) return nullptr;
+  const std::size_t begin = from + open.size();
+  return json::parse(html.substr(begin, html.find("</script>", begin) - begin));
+}
+
+TEST(ReportHtml, DataThatLooksLikeMarkupStaysData) {
+  const json result = {{"study", "a</script><script>alert(1)</script>"}, {"status", "success"}};
+  const std::string html = reportHtml(result, json{{"motions", json::array()}});
+  EXPECT_EQ(html.find("</script><script>alert"), std::string::npos);
+  EXPECT_EQ(embeddedData(html)["result"], result);
+  const json comparison = {{"study", "s"}, {"stacks", json::array()}, {"runs", json::array()}};
+  const std::string page = comparisonHtml(comparison);
+  EXPECT_EQ(embeddedData(page), comparison);
+  EXPECT_EQ(page.find("<!--narrowgap:"), std::string::npos);
+}
+
+TEST(ProgressBar, RedrawsOneLineOnATerminal) {
+  std::ostringstream out;
+  ProgressBar bar(&out, true, "right hand, wrist angles");
+  for (int k = 1; k <= 37; ++k) bar.update(k, 37);
+  const std::string text = out.str();
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\r'), 37);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << "one newline, when done";
+  EXPECT_NE(text.find("[" + std::string(30, '#') + "] 37/37"), std::string::npos) << text;
+}
+
+TEST(ProgressBar, PlainLinesOtherwise) {
+  std::ostringstream out;
+  ProgressBar bar(&out, false, "compare runs");
+  for (int k = 1; k <= 37; ++k) bar.update(k, 37, "x");
+  const std::string text = out.str();
+  EXPECT_EQ(text.find('\r'), std::string::npos);
+  EXPECT_LE(std::count(text.begin(), text.end(), '\n'), 5) << text;
+  EXPECT_NE(text.find("compare runs 37/37 x\n"), std::string::npos) << text;
+  std::ostringstream none;
+  ProgressBar silent(nullptr, true, "quiet");
+  silent.update(1, 2);  // writes nowhere, and does not crash
+  ProgressBar empty(&none, false, "nothing to do");
+  empty.update(0, 0);
+  EXPECT_TRUE(none.str().empty());
+}
+
+TEST(ViewerData, PosesAreForwardKinematics) {
+  const auto model = buildDefaultManikin(1755.0);
+  SceneGeometry scene;
+  scene.obstacles = {{"box", Shape::box({100, 100, 100}), Eigen::Isometry3d::Identity()}};
+  ViewerContent content;
+  content.model = model.get();
+  content.scene = &scene;
+  Eigen::VectorXd q = standingConfiguration(*model, {0, 0}, 0.0);
+  Eigen::VectorXd q2 = q;
+  q2[0] += 50.0;  // the root's first prismatic joint
+  content.motions = {{"test", {q, q2}}};
+  content.path_W = {{0, 0, 1000}, {100, 0, 1000}};
+  content.gap = GapRegion{{100, 0, 1000}, {10, 20, 30}, {0, 0, 0}};
+  const json v = viewerJson(content);
+  ASSERT_EQ(v["shapes"].size(), model->body.shapes.size());
+  ASSERT_EQ(v["obstacles"].size(), 1u);
+  EXPECT_EQ(v["obstacles"][0]["positions"].size(), 72u) << "a box: 24 vertices";
+  ASSERT_EQ(v["motions"][0]["poses"].size(), 2u);
+  EXPECT_TRUE(v["motions"][0]["clearance"].empty()) << "no world, no clearance";
+  KinematicsData data(*model);
+  forwardKinematics(*model, data, q2);
+  updateShapes(*model, data);
+  const json& pose = v["motions"][0]["poses"][1];
+  ASSERT_EQ(pose.size(), 7 * model->body.shapes.size());
+  for (std::size_t s = 0; s < model->body.shapes.size(); ++s) {
+    const Eigen::Vector3d p(pose[7 * s].get<double>(), pose[7 * s + 1].get<double>(), pose[7 * s + 2].get<double>());
+    EXPECT_LT((p - data.X_WS[s].translation()).norm(), 0.02) << "shape " << s;
+    const Eigen::Quaterniond r(pose[7 * s + 6].get<double>(), pose[7 * s + 3].get<double>(), pose[7 * s + 4].get<double>(),
+                               pose[7 * s + 5].get<double>());
+    EXPECT_LT((r.toRotationMatrix() - data.X_WS[s].linear()).norm(), 1e-4) << "shape " << s;
+  }
+  EXPECT_EQ(v["gap"]["size"], json::array({10.0, 20.0, 30.0}));
+  content.motions.clear();
+  EXPECT_THROW(viewerJson(content), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace narrowgap
