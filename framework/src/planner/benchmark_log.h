@@ -21,6 +21,7 @@ struct StackRun {
   std::string reason;
   double time_s = 0.0;
   std::optional<double> depth_mm, goal_clearance_mm, min_clearance_mm;
+  std::string folder;  // the run's result folder, relative to the comparison's
 };
 
 struct BenchmarkExperiment {

@@ -13,12 +13,15 @@
 
 #include "benchmark_log.h"
 #include "narrowgap/error.h"
+#include "narrowgap/planner/progress.h"
 #include "narrowgap/planner/study_runner.h"
+#include "narrowgap/report/html_report.h"
 
 namespace narrowgap {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
 
 struct StackName {
   std::string collision, ik, planner;
@@ -121,6 +124,11 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
   for (const StackName& stack : stacks) labels.push_back(stack.label());
   std::vector<StackRun> rows;
   json table = json::array();
+  std::ostream* progress = settings.quiet ? nullptr : settings.progress;
+  // On a terminal each run's angle bar names the run; plain logs get a line per quarter of the runs too.
+  ProgressBar bar(settings.progress_terminal ? nullptr : progress, false, "compare runs");
+  const int all_runs = static_cast<int>(stacks.size()) * settings.runs;
+  int runs_done = 0;
   for (const StackName& stack : stacks) {
     std::vector<double> times, depths, goal_clearances, min_clearances;
     int successes = 0;
@@ -129,8 +137,15 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
       const Study s = withStack(study, stack, seed);
       RunSettings run;
       run.output_dir = settings.output_dir / stack.folder() / ("seed" + std::to_string(seed));
-      run.quiet = true;
-      StackRun row{stack.label(), seed, "error", "", 0.0, {}, {}, {}};
+      run.progress = progress;
+      run.progress_terminal = settings.progress_terminal;
+      run.progress_label = "run " + std::to_string(runs_done + 1) + "/" + std::to_string(all_runs) + " " + stack.label() +
+                           " seed " + std::to_string(seed) + ": ";
+      StackRun row;
+      row.stack = stack.label();
+      row.folder = (fs::path(stack.folder()) / ("seed" + std::to_string(seed))).generic_string();
+      row.seed = seed;
+      row.status = "error";
       const auto start = std::chrono::steady_clock::now();
       try {
         runStudy(s, registry, run);
@@ -156,6 +171,7 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
         if (row.min_clearance_mm) min_clearances.push_back(*row.min_clearance_mm);
       }
       rows.push_back(row);
+      bar.update(++runs_done, all_runs, "(" + stack.label() + " seed " + std::to_string(seed) + ": " + row.status + ")");
     }
     table.push_back({{"stack", stack.label()},
                      {"runs", settings.runs},
@@ -180,7 +196,10 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
                     {"time_s", r.time_s},
                     {"insertion_depth", r.depth_mm ? json(*r.depth_mm) : json(nullptr)},
                     {"goal_clearance", r.goal_clearance_mm ? json(*r.goal_clearance_mm) : json(nullptr)},
-                    {"min_clearance", r.min_clearance_mm ? json(*r.min_clearance_mm) : json(nullptr)}});
+                    {"min_clearance", r.min_clearance_mm ? json(*r.min_clearance_mm) : json(nullptr)},
+                    {"result_dir", r.folder},
+                    {"report", fs::exists(settings.output_dir / r.folder / "report.html") ? json(r.folder + "/report.html")
+                                                                                           : json(nullptr)}});
     std::string reason = r.reason;
     std::replace(reason.begin(), reason.end(), '"', '\'');
     csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth_mm) << ','
@@ -197,10 +216,11 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
   std::ostringstream benchmark_log;
   writeOmplBenchmarkLog(benchmark_log, experiment, labels, rows);
 
-  writeAtomically(settings.output_dir / "comparison.json",
-                  json{{"study", study.name}, {"stacks", table}, {"runs", runs}}.dump(2) + "\n");
+  const json comparison = {{"study", study.name}, {"stacks", table}, {"runs", runs}};
+  writeAtomically(settings.output_dir / "comparison.json", comparison.dump(2) + "\n");
   writeAtomically(settings.output_dir / "comparison.csv", csv.str());
   writeAtomically(settings.output_dir / "comparison.log", benchmark_log.str());
+  writeAtomically(settings.output_dir / "comparison.html", comparisonHtml(comparison));
 
   if (log) {
     std::ostringstream out;
@@ -213,7 +233,7 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
           << cell(t["goal_clearance"], 2) << cell(t["min_clearance"], 2) << "\n";
     }
     *log << out.str() << "table: " << (settings.output_dir / "comparison.json").string()
-         << ", comparison.csv; OMPL benchmark log: comparison.log\n";
+         << ", comparison.csv, comparison.html; OMPL benchmark log: comparison.log\n";
   }
 }
 

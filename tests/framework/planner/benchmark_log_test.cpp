@@ -148,10 +148,11 @@ TEST(OmplBenchmarkLog, FollowsOmplsGrammarWithEachStackAsAPlanner) {
   experiment.total_time_s = 3.25;
   experiment.setup = "study engine_bay_pipes\n|>>>\nstacks fcl/ceres/ompl fcl/gradient/ompl";
   std::vector<StackRun> runs = {
-      {"fcl/ceres/ompl", 7, "success", "", 1.5, 12.5, 1.25, 0.5},
-      {"fcl/gradient/ompl", 7, "no_plan", "no visible waypoint; at any angle\nsee the table", 0.75, {}, {}, {}},
-      {"fcl/ceres/ompl", 8, "error", "plugin failed", 0.125, {}, {}, {}},
-      {"fcl/gradient/ompl", 8, "success", "", 0.5, 20.0, 2.0, 1.0},
+      {"fcl/ceres/ompl", 7, "success", "", 1.5, 12.5, 1.25, 0.5, "fcl-ceres-ompl/seed7"},
+      {"fcl/gradient/ompl", 7, "no_plan", "no visible waypoint; at any angle\nsee the table", 0.75, {}, {}, {},
+       "fcl-gradient-ompl/seed7"},
+      {"fcl/ceres/ompl", 8, "error", "plugin failed", 0.125, {}, {}, {}, "fcl-ceres-ompl/seed8"},
+      {"fcl/gradient/ompl", 8, "success", "", 0.5, 20.0, 2.0, 1.0, "fcl-gradient-ompl/seed8"},
   };
   std::ostringstream out;
   writeOmplBenchmarkLog(out, experiment, {"fcl/ceres/ompl", "fcl/gradient/ompl"}, runs);
