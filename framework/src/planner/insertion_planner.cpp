@@ -35,6 +35,17 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// The i-th wrist angle of the sweep, degrees (computed from the index, so
+// that the reported angles are the study's round numbers).
+double sweepAngleDeg(const StudyParameters& p, int i) { return p.theta_min_deg + i * p.theta_step_deg; }
+
+std::vector<double> sweepAngles(const StudyParameters& p) {
+  std::vector<double> out;
+  const int count = static_cast<int>(std::floor((p.theta_max_deg - p.theta_min_deg) / p.theta_step_deg + 1e-9)) + 1;
+  for (int i = 0; i < count; ++i) out.push_back(sweepAngleDeg(p, i) * kDegToRad);
+  return out;
+}
+
 // The best insertion found at one angle.
 struct AngleCandidate {
   int angle_index = -1;
@@ -96,7 +107,7 @@ class AngleSearch {
 
   AngleOutcome searchAngle(int angle_index, double theta_rad) {
     AngleOutcome out;
-    out.report.theta_deg = theta_rad / kDegToRad;
+    out.report.theta_deg = sweepAngleDeg(params_, angle_index);
     AngleCandidate& best = out.candidate;
     best.angle_index = angle_index;
     best.theta_rad = theta_rad;
@@ -357,7 +368,7 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   const Eigen::Vector3d& p_N = in.waypoints.back();
 
   Motion m;
-  m.theta_deg = c.theta_rad / kDegToRad;
+  m.theta_deg = sweepAngleDeg(in.study->parameters, c.angle_index);
   m.p_T = c.p_T;
   m.p_TS = c.p_TS;
   m.p_NS = c.p_NS;
@@ -427,12 +438,7 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   return m;
 }
 
-std::vector<double> sweepAngles(const StudyParameters& p) {
-  std::vector<double> out;
-  const int count = static_cast<int>(std::floor((p.theta_max_deg - p.theta_min_deg) / p.theta_step_deg + 1e-9)) + 1;
-  for (int i = 0; i < count; ++i) out.push_back((p.theta_min_deg + i * p.theta_step_deg) * kDegToRad);
-  return out;
-}
+
 
 // Runs work(worker, index) for index in [0, count) on `threads` threads, each
 // with a worker made by make_worker(); results land by index.
