@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "narrowgap/conformance/collision_builders.h"
 #include "narrowgap/conformance/collision_reference.h"
 #include "narrowgap/conformance/collision_suite.h"
 #include "narrowgap/options.h"
@@ -13,45 +14,17 @@
 namespace narrowgap {
 namespace {
 
+using conformance::at;
+using conformance::bodyOf;
 using conformance::loadCollisionFactory;
+using conformance::only;
+using conformance::sceneOf;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
-
-Isometry3d at(const Vector3d& p, double angle = 0.0, const Vector3d& axis = Vector3d::UnitZ()) {
-  Isometry3d X = Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
-  X.translation() = p;
-  return X;
-}
-
-std::shared_ptr<BodyGeometry> bodyOf(std::initializer_list<Shape> shapes) {
-  auto body = std::make_shared<BodyGeometry>();
-  for (const Shape& s : shapes) {
-    BodyShape b;
-    b.link = static_cast<int>(body->shapes.size());
-    b.shape = s;
-    body->shapes.push_back(b);
-  }
-  return body;
-}
-
-std::shared_ptr<SceneGeometry> sceneOf(std::initializer_list<Obstacle> obstacles) {
-  auto scene = std::make_shared<SceneGeometry>();
-  scene->obstacles = obstacles;
-  return scene;
-}
 
 std::unique_ptr<CollisionWorld> makeWorld(std::shared_ptr<SceneGeometry> scene, std::shared_ptr<BodyGeometry> body,
                                           const PluginOptions& options = {}) {
   return loadCollisionFactory(NARROWGAP_FCL_PLUGIN_FILE, options)(CollisionSetup{std::move(scene), std::move(body)});
-}
-
-ShapeDistance only(CollisionWorld& world, const Isometry3d& X) {
-  world.setBodyPoses(std::span<const Isometry3d>(&X, 1));
-  std::vector<ShapeDistance> out;
-  world.bodyDistances(DistanceQuery{}, out);
-  EXPECT_EQ(out.size(), 1u);
-  return out.empty() ? ShapeDistance{} : out[0];
 }
 
 TEST(FclOptions, UnknownAndMalformedOptionsAreRejected) {
