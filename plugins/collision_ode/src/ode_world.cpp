@@ -3,6 +3,7 @@
 #include "ode_world.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -15,6 +16,25 @@
 
 namespace narrowgap::ode_backend {
 namespace {
+
+// The twelve edges of a box of half extents h, in its frame: along each axis,
+// the two other coordinates at their four sign combinations.
+std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 12> boxEdges(const Eigen::Vector3d& h) {
+  std::array<std::pair<Eigen::Vector3d, Eigen::Vector3d>, 12> edges;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3;
+    const int v = (axis + 2) % 3;
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector3d e0, e1;
+      e0[axis] = -h[axis];
+      e1[axis] = h[axis];
+      e0[u] = e1[u] = (k & 1 ? 1 : -1) * h[u];
+      e0[v] = e1[v] = (k & 2 ? 1 : -1) * h[v];
+      edges[4 * axis + k] = {e0, e1};
+    }
+  }
+  return edges;
+}
 
 constexpr double kPad_mm = 1.0;        // margin beyond a bounded query: touching shapes are in contact
 constexpr double kTouch_mm = 1e-6;     // segment ends this close to a mesh touch it
@@ -654,23 +674,12 @@ bool OdeWorld::probeObstacle(const Probe& probe, int obstacle, double m, ShapeDi
   bool found = false;
   ShapeDistance best;
   found = boxTarget(probe, obstacle_geoms_[obstacle][0], o.type == ShapeType::kMesh, m, &best);
-  const Vec3& h = probe.half_mm;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int k = 0; k < 4; ++k) {
-      // Edges along `axis`: the two other coordinates at their four sign combinations.
-      Vec3 e0, e1;
-      const int u = (axis + 1) % 3;
-      const int v = (axis + 2) % 3;
-      e0[axis] = -h[axis];
-      e1[axis] = h[axis];
-      e0[u] = e1[u] = (k & 1 ? 1 : -1) * h[u];
-      e0[v] = e1[v] = (k & 2 ? 1 : -1) * h[v];
-      ShapeDistance d;
-      if (roundObstacle(probe.X_WS * e0, probe.X_WS * e1, 0.0, obstacle, m, &d) &&
-          (!found || d.distance_mm < best.distance_mm)) {
-        best = d;
-        found = true;
-      }
+  for (const auto& [e0, e1] : boxEdges(probe.half_mm)) {
+    ShapeDistance d;
+    if (roundObstacle(probe.X_WS * e0, probe.X_WS * e1, 0.0, obstacle, m, &d) &&
+        (!found || d.distance_mm < best.distance_mm)) {
+      best = d;
+      found = true;
     }
   }
   if (found) *out = best;
@@ -769,22 +778,12 @@ void OdeWorld::selfDistances(double max_distance_mm, std::vector<ShapeDistance>&
       }
     } else {
       found = boxTarget(pi, body_geoms_[j], false, m, &d);
-      const Vec3& h = pi.half_mm;
-      for (int axis = 0; axis < 3; ++axis) {
-        for (int k = 0; k < 4; ++k) {
-          Vec3 e0, e1;
-          const int u = (axis + 1) % 3;
-          const int v = (axis + 2) % 3;
-          e0[axis] = -h[axis];
-          e1[axis] = h[axis];
-          e0[u] = e1[u] = (k & 1 ? 1 : -1) * h[u];
-          e0[v] = e1[v] = (k & 2 ? 1 : -1) * h[v];
-          ShapeDistance e;
-          if (roundGeom(pi.X_WS * e0, pi.X_WS * e1, 0.0, body_geoms_[j], false, m, &e) &&
-              (!found || e.distance_mm < d.distance_mm)) {
-            d = e;
-            found = true;
-          }
+      for (const auto& [e0, e1] : boxEdges(pi.half_mm)) {
+        ShapeDistance e;
+        if (roundGeom(pi.X_WS * e0, pi.X_WS * e1, 0.0, body_geoms_[j], false, m, &e) &&
+            (!found || e.distance_mm < d.distance_mm)) {
+          d = e;
+          found = true;
         }
       }
     }
