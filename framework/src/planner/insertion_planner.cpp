@@ -438,8 +438,6 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   return m;
 }
 
-
-
 // Runs work(worker, index) for index in [0, count) on `threads` threads, each
 // with a worker made by make_worker(); results land by index.
 template <typename Worker, typename MakeWorker, typename Work>
