@@ -12,5 +12,11 @@ function(narrowgap_project_target target)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # The sanitizers' instrumentation makes GCC's -Wmaybe-uninitialized report
+    # libstdc++'s own std::regex and std::function internals (false positives
+    # GCC's manual warns of); the normal build keeps the warning as an error.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+    endif()
   endif()
 endfunction()
