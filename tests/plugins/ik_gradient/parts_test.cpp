@@ -10,6 +10,7 @@
 #include "frame_task.h"
 #include "gradient_ik_options.h"
 #include "ik_test_helpers.h"
+#include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "null_space_step.h"
 #include "repulsive_residual.h"
@@ -39,7 +40,7 @@ TEST_P(FrameTaskJacobian, MatchesFiniteDifferencesNearTheTarget) {
   const double scale = 57.3, h = 1e-6;
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::VectorXd q =
-        testing::randomWithinLimits(*model, testing::testStandingConfiguration(*model), free, rng, 200.0);
+        conformance::randomConfiguration(*model, testing::testStandingConfiguration(*model), free, rng, 200.0);
     const KinematicsData data = kinematicsAt(*model, q);
     FrameTarget target;
     target.frame = model->right_hand.end_effector;
@@ -102,7 +103,7 @@ TEST(CenterOfMass, MatchesTheFrameworkJacobian) {
   CenterOfMass com(*model);
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::VectorXd q =
-        testing::randomWithinLimits(*model, testing::testStandingConfiguration(*model), all, rng, 500.0);
+        conformance::randomConfiguration(*model, testing::testStandingConfiguration(*model), all, rng, 500.0);
     const KinematicsData data = kinematicsAt(*model, q);
     const Eigen::Vector3d c = com.update(*model, data);
     EXPECT_LE((c - centerOfMass(*model, data)).norm(), 1e-9);

@@ -8,6 +8,7 @@
 
 #include "gradient_ik.h"
 #include "ik_test_helpers.h"
+#include "narrowgap/conformance/ik_cases.h"
 #include "test_manikin.h"
 
 namespace narrowgap {
@@ -47,7 +48,7 @@ TEST_F(GradientIkSolve, RandomTargetsAreMetFromANearbyWarmStart) {
   const int cases = 100;
   for (int i = 0; i < cases; ++i) {
     const auto orientation = i % 2 ? FrameTarget::Orientation::kFull : FrameTarget::Orientation::kNone;
-    const Eigen::VectorXd q_goal = testing::randomWithinLimits(*model_, home_, free_, rng, 300.0);
+    const Eigen::VectorXd q_goal = conformance::randomConfiguration(*model_, home_, free_, rng, 300.0);
     const IkProblem p = testing::rightReach(*model_, kinematicsAt(*model_, q_goal), orientation, free_);
     Eigen::VectorXd q = testing::perturb(*model_, q_goal, free_, rng, 0.2, 20.0);
     const Eigen::VectorXd q_in = q;
@@ -150,7 +151,7 @@ TEST_F(GradientIkSolve, OnlyFreeJointsMoveEvenWhenListedTwice) {
   for (int i = 0; i < 10; ++i) {
     Eigen::VectorXd base = home_;
     base[model_->right_hand.wrist_rotation] = std::nextafter(0.3, 1.0);
-    const Eigen::VectorXd q_goal = testing::randomWithinLimits(*model_, base, arm, rng, 0.0);
+    const Eigen::VectorXd q_goal = conformance::randomConfiguration(*model_, base, arm, rng, 0.0);
     IkProblem p = testing::rightReach(*model_, kinematicsAt(*model_, q_goal), FrameTarget::Orientation::kNone, given);
     p.targets.resize(1);
     Eigen::VectorXd q = testing::perturb(*model_, q_goal, arm, rng, 0.2, 0.0);

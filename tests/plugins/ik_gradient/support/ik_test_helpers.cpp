@@ -32,21 +32,6 @@ IkProblem rightReach(const ManikinModel& model, const KinematicsData& goal, Fram
   return p;
 }
 
-Eigen::VectorXd randomWithinLimits(const ManikinModel& model, const Eigen::VectorXd& base,
-                                   const std::vector<int>& free, std::mt19937& rng, double prismatic_range_mm) {
-  Eigen::VectorXd q = base;
-  for (int j : free) {
-    const Link& l = model.links[j];
-    double lo = l.lower, hi = l.upper;
-    if (l.type == JointType::kPrismatic) {
-      lo = std::max(lo, base[j] - prismatic_range_mm);
-      hi = std::min(hi, base[j] + prismatic_range_mm);
-    }
-    q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
-  }
-  return q;
-}
-
 Eigen::VectorXd perturb(const ManikinModel& model, const Eigen::VectorXd& q, const std::vector<int>& free,
                         std::mt19937& rng, double revolute_rad, double prismatic_mm) {
   Eigen::VectorXd out = q;

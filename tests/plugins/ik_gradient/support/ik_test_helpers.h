@@ -19,10 +19,6 @@ KinematicsData kinematicsAt(const ManikinModel& model, const Eigen::VectorXd& q)
 IkProblem rightReach(const ManikinModel& model, const KinematicsData& goal, FrameTarget::Orientation orientation,
                      const std::vector<int>& free);
 
-// `base` with the free joints drawn uniformly within their limits (prismatic
-// ones within base +- prismatic_range_mm).
-Eigen::VectorXd randomWithinLimits(const ManikinModel& model, const Eigen::VectorXd& base,
-                                   const std::vector<int>& free, std::mt19937& rng, double prismatic_range_mm);
 // `q` with the free joints moved by up to +- revolute_rad / prismatic_mm, clamped.
 Eigen::VectorXd perturb(const ManikinModel& model, const Eigen::VectorXd& q, const std::vector<int>& free,
                         std::mt19937& rng, double revolute_rad, double prismatic_mm);
