@@ -4,6 +4,7 @@ target_sources(narrowgap_framework PRIVATE
   insertion_planner.cpp
   path_resampling.cpp
   progress.cpp
+  reach.cpp
   pose_evaluator.cpp
   result_writer.cpp
   study_runner.cpp

@@ -1,9 +1,11 @@
 #include "narrowgap/planner/insertion_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <numbers>
 #include <random>
@@ -11,31 +13,40 @@
 
 #include "narrowgap/planner/gap_region.h"
 #include "narrowgap/planner/pose_evaluator.h"
+#include "narrowgap/planner/study_setup.h"
 
 namespace narrowgap {
+
+Eigen::Matrix3d insertionOrientation(const Eigen::Vector3d& direction_W, double theta_rad, Side side,
+                                     const Eigen::Vector3d& medial_W, const Eigen::Vector3d& distal_EF,
+                                     const Eigen::Vector3d& palmar_EF) {
+  const Eigen::Vector3d d = direction_W.normalized();
+  Eigen::Vector3d reference = medial_W - medial_W.dot(d) * d;
+  if (reference.norm() < 0.1 * medial_W.norm()) reference = Eigen::Vector3d::UnitZ() - d.z() * d;
+  reference.normalize();
+  // Positive theta supinates: for the right hand a turn about the distal
+  // axis from the medial side toward up, for the left hand the other way.
+  const double roll = side == Side::kRight ? theta_rad : -theta_rad;
+  const Eigen::Vector3d palmar_W = Eigen::AngleAxisd(roll, d) * reference;
+  // The rotation taking (distal, palmar, distal x palmar) of EF onto (d, palmar_W, d x palmar_W).
+  Eigen::Matrix3d target;
+  target << d, palmar_W, d.cross(palmar_W);
+  Eigen::Matrix3d own;
+  const Eigen::Vector3d palmar = (palmar_EF - palmar_EF.dot(distal_EF) * distal_EF).normalized();
+  own << distal_EF, palmar, distal_EF.cross(palmar);
+  return target * own.transpose();
+}
+
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-// Steps of the sweep that maps a finger's line onto its shifted line (Fig. 6, line 12).
-constexpr int kSweepSteps = 10;
-// Motion-check resolution: no body shape moves more than this between checked states.
-constexpr double kDenseStepMm = 1.0;
-// Improvement stage: the drag toward p_N.
-constexpr double kDragStepMm = 4.0;
-constexpr double kDragMinStepMm = 0.5;
-constexpr double kDragMaxStepMm = 8.0;
-constexpr int kDragMaxSteps = 80;
-// Going on down the path when no sample is valid at p_T: how often, and how
-// many waypoints at least each time.
-constexpr int kMaxAdvances = 8;
-constexpr std::size_t kAdvanceStride = 2;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// The i-th wrist angle of the sweep, degrees (computed from the index, so
+// The i-th roll angle of the sweep, degrees (computed from the index, so
 // that the reported angles are the study's round numbers).
 double sweepAngleDeg(const StudyParameters& p, int i) { return p.theta_min_deg + i * p.theta_step_deg; }
 
@@ -44,6 +55,12 @@ std::vector<double> sweepAngles(const StudyParameters& p) {
   const int count = static_cast<int>(std::floor((p.theta_max_deg - p.theta_min_deg) / p.theta_step_deg + 1e-9)) + 1;
   for (int i = 0; i < count; ++i) out.push_back(sweepAngleDeg(p, i) * kDegToRad);
   return out;
+}
+
+std::string mmText(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.0f", value);
+  return buffer;
 }
 
 // The best insertion found at one angle.
@@ -57,6 +74,7 @@ struct AngleCandidate {
   Eigen::Vector3d p_NS = Eigen::Vector3d::Zero();
   double neg_dist_sum = -std::numeric_limits<double>::infinity();
   double min_distance_mm = -std::numeric_limits<double>::infinity();  // tie-break: least distance along it
+  bool ik_cut = false;  // the insertion ends early: IK could not reach its next waypoint
 
   bool found() const { return !insertion.empty(); }
   // The paper keeps the largest negDistSum (least penetration); ties, common
@@ -84,26 +102,118 @@ std::uint64_t angleSeed(std::uint64_t seed, Side side, int angle_index) {
   return z ^ (z >> 31);
 }
 
+// The flat hand as a rigid body in its end-effector frame EF (the middle
+// fingertip), read at q_I: its shapes' poses, its distal and palmar axes and
+// which part of the hand each shape is, for the reasons.
+struct RigidHand {
+  std::vector<int> shapes;
+  std::vector<Eigen::Isometry3d> X_EFS;
+  std::vector<std::string> part;
+  Eigen::Vector3d distal_EF = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d palmar_EF = Eigen::Vector3d::UnitY();
+  double breadth_mm = 0.0;  // across the palm's shapes, radial to ulnar
+};
+
+RigidHand rigidHand(PoseEvaluator& eval, const HandInfo& hand, const Eigen::VectorXd& q_I, Side side) {
+  const ManikinModel& model = eval.model();
+  eval.place(q_I);
+  const KinematicsData& data = eval.data();
+  const Eigen::Isometry3d X_WEF = data.X_WF[hand.end_effector];
+  const Eigen::Isometry3d X_EFW = X_WEF.inverse();
+  const Eigen::Vector3d wrist_W = data.p_WJ[hand.wrist_rotation];
+  const Eigen::Vector3d tip_W = X_WEF.translation();
+  RigidHand out;
+  out.shapes = hand.hand_shapes;
+  const Eigen::Vector3d distal_W = (tip_W - wrist_W).normalized();
+  Eigen::Vector3d radial_W = data.X_WF[hand.index_tip].translation() - data.X_WF[hand.ring_tip].translation();
+  radial_W = (radial_W - radial_W.dot(distal_W) * distal_W).normalized();
+  // The palm faces the thumb's side turned a quarter about the distal axis:
+  // radial x distal for the right hand, distal x radial for the left.
+  const Eigen::Vector3d palmar_W = side == Side::kRight ? radial_W.cross(distal_W) : distal_W.cross(radial_W);
+  out.distal_EF = X_EFW.linear() * distal_W;
+  out.palmar_EF = X_EFW.linear() * palmar_W;
+  const double length = (tip_W - wrist_W).norm();
+  double widest_palm = 0.0;
+  std::vector<double> radial_offset;
+  for (int s : out.shapes) {
+    out.X_EFS.push_back(X_EFW * data.X_WS[s]);
+    const Eigen::Vector3d c = data.X_WS[s].translation() - wrist_W;
+    const bool finger = c.dot(distal_W) > 0.6 * length;
+    out.part.push_back(finger ? "fingers" : "palm");
+    radial_offset.push_back(c.dot(radial_W));
+    if (!finger) widest_palm = std::max(widest_palm, radial_offset.back());
+  }
+  // The thumb: the palm-level shape farthest to the radial side, when it
+  // stands out from the others.
+  for (std::size_t k = 0; k < out.shapes.size(); ++k) {
+    if (out.part[k] != "palm" || radial_offset[k] < widest_palm) continue;
+    double second = -std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < out.shapes.size(); ++j) {
+      if (j != k && out.part[j] == "palm") second = std::max(second, radial_offset[j]);
+    }
+    if (radial_offset[k] > second + 3.0) out.part[k] = "thumb";
+  }
+  // The palm's breadth: its shapes' extent across the radial axis.
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (std::size_t k = 0; k < out.shapes.size(); ++k) {
+    if (out.part[k] != "palm") continue;
+    const BodyShape& shape = model.body.shapes[out.shapes[k]];
+    const Eigen::Vector3d axis = data.X_WS[out.shapes[k]].linear().col(2);
+    const double half = shape.shape.type == ShapeType::kCapsule ? 0.5 * shape.shape.length_mm * std::abs(axis.dot(radial_W)) : 0.0;
+    low = std::min(low, radial_offset[k] - half - shape.shape.radius_mm);
+    high = std::max(high, radial_offset[k] + half + shape.shape.radius_mm);
+  }
+  out.breadth_mm = high > low ? high - low : 0.0;
+  return out;
+}
+
 // One thread's machinery for Figs. 4 to 6.
 class AngleSearch {
  public:
   AngleSearch(const InsertionInputs& inputs, CollisionWorld& world)
       : in_(inputs),
         params_(inputs.study->parameters),
+        opt_(inputs.options),
         model_(*inputs.prepared->model),
         hand_(model_.hand(inputs.side)),
         evaluator_(inputs.prepared->model, world),
-        base_problem_(handIkProblem(model_, inputs.side, inputs.study->manikin.foot_lock, inputs.q_I)) {
+        base_problem_(handIkProblem(model_, inputs.side, inputs.study->manikin.foot_lock, inputs.q_I)),
+        rigid_(rigidHand(evaluator_, hand_, inputs.q_I, inputs.side)) {
     base_problem_.repulsive = {params_.eta, params_.d_star_mm};
-    for (int s = 0; s < static_cast<int>(model_.body.shapes.size()); ++s) base_problem_.avoid_shapes.push_back(s);
+    for (int s = 0; s < static_cast<int>(model_.body.shapes.size()); ++s) all_shapes_.push_back(s);
+    // The manikin's medial side for this hand: toward its left for the right hand.
+    const double yaw = inputs.study->manikin.yaw_deg * kDegToRad;
+    const Eigen::Vector3d left(-std::sin(yaw), std::cos(yaw), 0.0);
+    medial_W_ = inputs.side == Side::kRight ? left : Eigen::Vector3d(-left);
+    evaluator_.place(inputs.q_I);
+    body_poses_ = evaluator_.data().X_WS;
   }
 
   PoseEvaluator& evaluator() { return evaluator_; }
   Counters& counters() { return counters_; }
+  const RigidHand& rigid() const { return rigid_; }
 
   // Uses `ik` for the angle; a fresh clone per angle keeps solver state from
   // leaking between angles (determinism across thread counts).
   void setIk(IkSolver& ik) { ik_ = &ik; }
+
+  Eigen::Matrix3d alignedOrientation(const Eigen::Vector3d& direction_W, double theta_rad) const {
+    return insertionOrientation(direction_W, theta_rad, in_.side, medial_W_, rigid_.distal_EF, rigid_.palmar_EF);
+  }
+
+  // The hand alone, rigid, with its end-effector frame at X_WEF: its least
+  // distance to the obstacles and the hand shape (index into rigid_) nearest.
+  ShapeDistance handDistance(const Eigen::Isometry3d& X_WEF, double max_distance_mm, int* part = nullptr) {
+    for (std::size_t k = 0; k < rigid_.shapes.size(); ++k) body_poses_[rigid_.shapes[k]] = X_WEF * rigid_.X_EFS[k];
+    const ShapeDistance d = evaluator_.shapesDistance(body_poses_, rigid_.shapes, max_distance_mm);
+    if (part) {
+      *part = -1;
+      for (std::size_t k = 0; k < rigid_.shapes.size(); ++k) {
+        if (rigid_.shapes[k] == d.shape) *part = static_cast<int>(k);
+      }
+    }
+    return d;
+  }
 
   AngleOutcome searchAngle(int angle_index, double theta_rad) {
     AngleOutcome out;
@@ -111,69 +221,111 @@ class AngleSearch {
     AngleCandidate& best = out.candidate;
     best.angle_index = angle_index;
     best.theta_rad = theta_rad;
-    const auto& p = in_.waypoints;
-    const Eigen::Vector3d& p_N = p.back();
     const long queries_before = evaluator_.distanceQueries();
 
-    // Fig. 4, lines 3-12: trace p_1..p_{N-1} with collision avoidance on until
-    // the first waypoint p_T whose fingertip position sees p_N.
     auto start = Clock::now();
-    Eigen::VectorXd q_T = in_.q_I;
-    best.trace.push_back(q_T);
-    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-      q_T = predictManikinConfig(q_T, p[i], theta_rad, true, nullptr);
-      best.trace.push_back(q_T);
-      const Eigen::Vector3d p_T = evaluator_.framePosition(q_T, hand_.end_effector);
-      ++counters_.segment_tests;
-      if (!evaluator_.world().segmentHits(p_T, p_N)) {
-        out.report.visible = true;
-        out.report.p_T_index = static_cast<int>(i);
-        best.p_T = p_T;
-        break;
-      }
+    const std::optional<std::size_t> k_T = chooseInsertionStart(theta_rad, out.report);
+    if (!k_T) {
+      out.times.trace_s = secondsSince(start);
+      return finish(out, queries_before);
     }
+    out.report.visible = true;
+    out.report.p_T_index = static_cast<int>(*k_T);
+    const std::optional<Eigen::VectorXd> q_T = traceTo(*k_T, theta_rad, best.trace, out.report);
     out.times.trace_s = secondsSince(start);
-    if (!out.report.visible) {
-      out.report.note = "no waypoint of the sphere path sees p_N";
+    if (!q_T) {
       best.trace.clear();
       return finish(out, queries_before);
     }
-
+    best.p_T = evaluator_.framePosition(*q_T, hand_.end_effector);
     std::mt19937_64 rng(angleSeed(params_.seed, in_.side, angle_index));
     std::normal_distribution<double> shift(0.0, params_.sigma_mm);
-    std::size_t i_T = static_cast<std::size_t>(out.report.p_T_index);
-    for (int advance = 0;; ++advance) {
-      sampleAndInsert(q_T, theta_rad, rng, shift, out);
-      // Beyond the paper: when the first visible waypoint only grazes the
-      // opening, no shifted segment passes the test. The trace then goes on
-      // down the path ("until it is close to the opening", section 4) to the
-      // next waypoint that sees p_N, a bounded number of times.
-      if (out.report.valid_samples > 0 || advance >= kMaxAdvances) break;
-      start = Clock::now();
-      bool visible_again = false;
-      for (std::size_t k = 0; k < kAdvanceStride || !visible_again; ++k) {
-        if (++i_T + 1 >= p.size()) break;
-        q_T = predictManikinConfig(q_T, p[i_T], theta_rad, true, nullptr);
-        best.trace.push_back(q_T);
-        best.p_T = evaluator_.framePosition(q_T, hand_.end_effector);
-        ++counters_.segment_tests;
-        visible_again = !evaluator_.world().segmentHits(best.p_T, p_N);
-      }
-      out.times.trace_s += secondsSince(start);
-      if (!visible_again) break;
-      out.report.p_T_index = static_cast<int>(i_T);
-    }
+    sampleAndInsert(*q_T, theta_rad, rng, shift, out);
     if (best.found()) {
       out.report.neg_dist_sum = best.neg_dist_sum;
-    } else {
-      out.report.note = "no shifted insertion segment passed the line-segment test in " +
-                        std::to_string(out.report.attempts) + " attempts";
-      if (out.report.blocked_p_T > 0) {
-        out.report.note += "; at " + std::to_string(out.report.blocked_p_T) +
-                           " waypoint(s) p_T the fingers' own lines to p_N already hit an obstacle";
+    } else if (out.report.note.empty()) {
+      out.report.note = "no shifted insertion passed the tests in " + std::to_string(out.report.attempts) +
+                        " attempts (" + std::to_string(out.report.line_valid) + " passed the fingers' line test, " +
+                        std::to_string(out.report.hand_rejected) + " of them refused by the whole hand's test)";
+      if (!out.report.blocking_obstacle.empty()) {
+        out.report.note += "; the " + out.report.blocking_shape + " met '" + out.report.blocking_obstacle + "' " +
+                           mmText(out.report.blocked_depth_mm) + " mm past p_T";
       }
     }
     return finish(out, queries_before);
+  }
+
+  // p_T: scanning back from p_{N-1}, the first waypoint that sees p_N and at
+  // which the hand, aligned with the insertion and rolled by theta, keeps
+  // hand_standoff_mm from every obstacle: the insertion starts just outside
+  // the opening ("close to the opening of the narrow gap", section 4), not
+  // wherever p_N first came into view.
+  std::optional<std::size_t> chooseInsertionStart(double theta_rad, AngleReport& report) {
+    const auto& p = in_.waypoints;
+    const Eigen::Vector3d& p_N = p.back();
+    bool any_visible = false;
+    double closest = -std::numeric_limits<double>::infinity();
+    std::string closest_obstacle;
+    for (std::size_t k = p.size() - 1; k-- > 0;) {
+      if ((p_N - p[k]).norm() < 1e-6) continue;
+      ++counters_.segment_tests;
+      if (evaluator_.world().segmentHits(p[k], p_N)) continue;
+      any_visible = true;
+      Eigen::Isometry3d X_WEF = Eigen::Isometry3d::Identity();
+      X_WEF.linear() = alignedOrientation(p_N - p[k], theta_rad);
+      X_WEF.translation() = p[k];
+      const ShapeDistance d = handDistance(X_WEF, opt_.hand_standoff_mm + 1.0);
+      if (d.distance_mm >= opt_.hand_standoff_mm) return k;
+      if (d.distance_mm > closest) {
+        closest = d.distance_mm;
+        closest_obstacle = obstacleName(d.obstacle);
+      }
+    }
+    report.note = !any_visible ? "no waypoint of the sphere path sees p_G"
+                               : "the hand, aligned with the insertion at this roll, touches '" + closest_obstacle +
+                                     "' at every waypoint that sees p_G (best clearance " + mmText(closest) + " mm)";
+    return std::nullopt;
+  }
+
+  // Fig. 4, lines 3-12 with collision avoidance on: the fingertip follows
+  // p_1..p_T with the wrist rotation held at theta (clamped to its limits),
+  // and over the last approach_length_mm the hand turns, in equal steps, into
+  // the insertion orientation, the wrist rotation free. Returns q_T, or
+  // nothing (note set) when IK could not follow.
+  std::optional<Eigen::VectorXd> traceTo(std::size_t k_T, double theta_rad, std::vector<Eigen::VectorXd>& trace,
+                                         AngleReport& report) {
+    const auto& p = in_.waypoints;
+    const Eigen::Matrix3d R_T = alignedOrientation(p.back() - p[k_T], theta_rad);
+    // The approach starts where the path is approach_length_mm from p_T.
+    std::size_t k_A = k_T;
+    for (double along = 0.0; k_A > 0 && along < opt_.approach_length_mm; --k_A) along += (p[k_A] - p[k_A - 1]).norm();
+    const Link& wrist = model_.links[hand_.wrist_rotation];
+    const double held = std::clamp(theta_rad, wrist.lower, wrist.upper);
+    Eigen::VectorXd q = in_.q_I;
+    trace.push_back(q);
+    Eigen::Quaterniond R_A = Eigen::Quaterniond::Identity();
+    for (std::size_t i = 0; i <= k_T; ++i) {
+      const Eigen::Matrix3d* R = nullptr;
+      Eigen::Matrix3d R_step;
+      if (i > k_A) {
+        const double s = static_cast<double>(i - k_A) / static_cast<double>(k_T - k_A);
+        R_step = R_A.slerp(s, Eigen::Quaterniond(R_T)).toRotationMatrix();
+        R = &R_step;
+      }
+      const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], held, true, R);
+      if (!reached()) {
+        ++report.ik_failures;
+        report.note = "IK could not " + std::string(R ? "turn the hand toward the opening" : "follow the sphere path") +
+                      " at waypoint " + std::to_string(i) + " (" + ikStatusName(last_ik_.status) + ", " +
+                      mmText(last_ik_.position_error_mm) + " mm, " +
+                      mmText(last_ik_.orientation_error_rad / kDegToRad) + " deg off)";
+        return std::nullopt;
+      }
+      q = q_next;
+      trace.push_back(q);
+      if (i == k_A) R_A = Eigen::Quaterniond(evaluator_.framePose(q, hand_.end_effector).linear());
+    }
+    return q;
   }
 
   // Fig. 4, lines 16-35 at q_T: up to n1 valid samples of up to n2 attempts
@@ -185,18 +337,19 @@ class AngleSearch {
     // The displacement vectors v_I, v_M, v_R from the middle fingertip to the
     // index, middle and ring fingertips, constant for the flat hand: taken in
     // world coordinates at q_T, where the insertion keeps the hand's orientation.
-    const Eigen::Isometry3d X_W_EF = evaluator_.framePose(q_T, hand_.end_effector);
+    const Eigen::Isometry3d X_WEF = evaluator_.framePose(q_T, hand_.end_effector);
     const std::array<Eigen::Vector3d, 3> v = {
         evaluator_.framePosition(q_T, hand_.index_tip) - best.p_T, Eigen::Vector3d::Zero(),
         evaluator_.framePosition(q_T, hand_.ring_tip) - best.p_T};
-    const Eigen::Matrix3d R_hold = X_W_EF.linear();
+    const Eigen::Matrix3d R_hold = X_WEF.linear();
     // Every sweep starts on the fingers' own lines p_T + v -> p_N + v, the
     // same for every attempt: tested once here. If one hits, no shift can
     // give a valid sample at this p_T.
     for (const Eigen::Vector3d& vf : v) {
       ++counters_.segment_tests;
       if (evaluator_.world().segmentHits(best.p_T + vf, p_N + vf)) {
-        ++out.report.blocked_p_T;
+        out.report.blocked_p_T = 1;
+        out.report.note = "the fingers' own lines from p_T to p_G already hit an obstacle at this roll";
         return;
       }
     }
@@ -208,16 +361,59 @@ class AngleSearch {
         ++out.report.attempts;
         const Eigen::Vector3d epsilon(shift(rng), shift(rng), shift(rng));
         sample = sampleEndEffectorPositions(best.p_T, p_N, v, epsilon);
+        if (!sample) continue;
+        ++out.report.line_valid;
+        if (!handPasses(R_hold, best.p_T, sample->first, sample->second, out.report)) {
+          ++out.report.hand_rejected;
+          sample.reset();
+        }
       }
       out.times.sampling_s += secondsSince(start);
       if (!sample) continue;
       ++out.report.valid_samples;
 
-      // Fig. 4, lines 24-32: insert with collision avoidance off, summing the
+      // Fig. 4, lines 24-32: insert with obstacle avoidance off, summing the
       // negative signed distances at the waypoints and between them.
       start = Clock::now();
-      insertSample(q_T, sample->first, sample->second, theta_rad, R_hold, best);
+      insertSample(q_T, sample->first, sample->second, theta_rad, R_hold, best, out.report);
       out.times.insertion_s += secondsSince(start);
+    }
+  }
+
+  // The whole hand's test of a sample that passed the fingers' lines: the
+  // hand's shapes, rigid in the insertion orientation, translated from p_TS
+  // toward p_NS, must touch nothing until the fingertip is where success asks
+  // it to be (inside task.gap, or depth_without_gap_mm past p_T), checked by
+  // conservative advancement (a translated shape at distance d may move d).
+  // Beyond that point the paper's insertion may penetrate and is trimmed.
+  bool handPasses(const Eigen::Matrix3d& R_hold, const Eigen::Vector3d& p_T, const Eigen::Vector3d& p_TS,
+                  const Eigen::Vector3d& p_NS, AngleReport& report) {
+    ++counters_.hand_sweeps;
+    const double length = (p_NS - p_TS).norm();
+    if (length < 1e-9) return true;
+    const Eigen::Vector3d u = (p_NS - p_TS) / length;
+    const Eigen::Vector3d toward_goal = (in_.waypoints.back() - p_T).normalized();
+    const auto& gap = in_.study->task.gap;
+    const auto arrived = [&](const Eigen::Vector3d& tip) {
+      return gap ? gapContains(*gap, tip) : (tip - p_T).dot(toward_goal) >= opt_.depth_without_gap_mm;
+    };
+    Eigen::Isometry3d X_WEF = Eigen::Isometry3d::Identity();
+    X_WEF.linear() = R_hold;
+    for (double s = 0.0;;) {
+      X_WEF.translation() = p_TS + s * u;
+      int part = -1;
+      const ShapeDistance d = handDistance(X_WEF, std::max(2.0 * opt_.sweep_min_step_mm, 0.0), &part);
+      if (d.distance_mm <= 0.0) {
+        const double depth = (X_WEF.translation() - p_T).dot(toward_goal);
+        if (std::isnan(report.blocked_depth_mm) || depth > report.blocked_depth_mm) {
+          report.blocked_depth_mm = depth;
+          report.blocking_obstacle = obstacleName(d.obstacle);
+          report.blocking_shape = part >= 0 ? rigid_.part[part] : "hand";
+        }
+        return false;
+      }
+      if (arrived(X_WEF.translation()) || s >= length) return true;
+      s = std::min(length, s + std::max(d.distance_mm, opt_.sweep_min_step_mm));
     }
   }
 
@@ -225,29 +421,63 @@ class AngleSearch {
   // (line 6), sets the wrist rotation joint to theta (line 7), reads the
   // fingertip orientation (line 8) and solves again to the position with that
   // orientation (line 9). Line 6's orientation target "I_3" is read as no
-  // orientation constraint. Here theta is set first and a single solve brings
-  // the fingertip to the position with the wrist rotation joint held at theta:
-  // along a warm-started trace both reach the same posture, at half the
-  // solves. When `R_hold` is given (the insertion), the fingertip orientation
-  // is held at it, so that the flat hand translates into the gap as the
-  // line-segment test of Fig. 6 assumes (constant v_I, v_M, v_R).
+  // orientation constraint. Without `R_target` the wrist rotation joint is
+  // set to theta and held, and a single solve brings the fingertip to the
+  // position: along a warm-started trace both reach the same posture, at
+  // half the solves. With `R_target` (the approach and the insertion) the
+  // fingertip's orientation is a target and the wrist rotation is free.
+  // colli_avoid switches the obstacles' potential; self-collision avoidance
+  // stays on always (the paper: IK keeps the RSS models from intersecting).
   Eigen::VectorXd predictManikinConfig(const Eigen::VectorXd& q_in, const Eigen::Vector3d& p_target, double theta_rad,
-                                       bool colli_avoid, const Eigen::Matrix3d* R_hold) {
+                                       bool colli_avoid, const Eigen::Matrix3d* R_target) {
     Eigen::VectorXd q = q_in;
-    q[hand_.wrist_rotation] = theta_rad;
     IkProblem& problem = base_problem_;
     problem.targets[0].p_W = p_target;
-    problem.targets[0].orientation = R_hold ? FrameTarget::Orientation::kFull : FrameTarget::Orientation::kNone;
-    if (R_hold) problem.targets[0].R_W = *R_hold;
-    problem.world = colli_avoid ? &evaluator_.world() : nullptr;
-    problem.self_collision_avoidance = colli_avoid;
+    problem.targets[0].orientation = R_target ? FrameTarget::Orientation::kFull : FrameTarget::Orientation::kNone;
+    if (R_target) {
+      problem.targets[0].R_W = *R_target;
+      addWristRotation(problem);
+    } else {
+      q[hand_.wrist_rotation] = theta_rad;
+      removeWristRotation(problem);
+    }
+    problem.world = &evaluator_.world();
+    problem.self_collision_avoidance = true;
+    if (colli_avoid) {
+      problem.avoid_shapes = all_shapes_;
+    } else {
+      problem.avoid_shapes.clear();
+    }
     ++counters_.ik_solves;
     last_ik_ = ik_->solve(problem, q);
+    if (!reached()) ++counters_.ik_failures;
     return q;
+  }
+  // Whether the last solve met its targets within the reached tolerances.
+  bool reached() const {
+    if (last_ik_.status == IkStatus::kFailed) return false;
+    return last_ik_.converged() || (last_ik_.position_error_mm <= opt_.reached_tolerance_mm &&
+                                    last_ik_.orientation_error_rad <= opt_.reached_tolerance_deg * kDegToRad);
   }
   const IkResult& lastIk() const { return last_ik_; }
 
+  std::string obstacleName(int index) const {
+    const auto& obstacles = in_.prepared->scene->obstacles;
+    return index >= 0 && index < static_cast<int>(obstacles.size()) ? obstacles[index].name : "(unknown)";
+  }
+
  private:
+  void addWristRotation(IkProblem& problem) const {
+    auto& f = problem.free_joints;
+    if (std::find(f.begin(), f.end(), hand_.wrist_rotation) == f.end()) {
+      f.insert(std::upper_bound(f.begin(), f.end(), hand_.wrist_rotation), hand_.wrist_rotation);
+    }
+  }
+  void removeWristRotation(IkProblem& problem) const {
+    auto& f = problem.free_joints;
+    f.erase(std::remove(f.begin(), f.end(), hand_.wrist_rotation), f.end());
+  }
+
   AngleOutcome& finish(AngleOutcome& out, long queries_before) {
     out.counters = counters_;
     out.counters.distance_queries = evaluator_.distanceQueries() - queries_before;
@@ -271,8 +501,8 @@ class AngleSearch {
     const Eigen::Vector3d p_NS = p_N + shift;
     // The unshifted lines (t = 0) were tested by the caller. The fully
     // shifted ones go first: most rejections happen there.
-    for (int k = kSweepSteps; k >= 1; --k) {
-      const double t = static_cast<double>(k) / kSweepSteps;
+    for (int k = opt_.sweep_steps; k >= 1; --k) {
+      const double t = static_cast<double>(k) / opt_.sweep_steps;
       for (const Eigen::Vector3d& vf : v) {
         ++counters_.segment_tests;
         if (evaluator_.world().segmentHits(p_T + vf + t * shift, p_N + vf + t * shift)) return std::nullopt;
@@ -282,7 +512,7 @@ class AngleSearch {
   }
 
   void insertSample(const Eigen::VectorXd& q_T, const Eigen::Vector3d& p_TS, const Eigen::Vector3d& p_NS,
-                    double theta_rad, const Eigen::Matrix3d& R_hold, AngleCandidate& best) {
+                    double theta_rad, const Eigen::Matrix3d& R_hold, AngleCandidate& best, AngleReport& report) {
     std::vector<Eigen::VectorXd> configs;
     configs.reserve(params_.insertion_steps + 1);
     double neg_dist_sum = 0.0;
@@ -292,10 +522,19 @@ class AngleSearch {
       least = std::min(least, d);
       if (d < 0.0) neg_dist_sum += d;
     };
+    bool cut = false;
     for (int k = 0; k <= params_.insertion_steps; ++k) {
       const double t = static_cast<double>(k) / params_.insertion_steps;
       const Eigen::VectorXd q_prev = q;
-      q = predictManikinConfig(q, p_TS + t * (p_NS - p_TS), theta_rad, false, &R_hold);
+      const Eigen::VectorXd q_next = predictManikinConfig(q, p_TS + t * (p_NS - p_TS), theta_rad, false, &R_hold);
+      // A solve that did not reach its target is not a reached configuration:
+      // the insertion ends at the last one that was.
+      if (!reached()) {
+        ++report.ik_failures;
+        cut = true;
+        break;
+      }
+      q = q_next;
       // Distances beyond the least so far (or beyond contact) change neither
       // the sum nor the least: the backend may stop looking there.
       if (k > 0) add(evaluator_.interpolatedDistance(q_prev, q, 2, std::max(least, 0.0)));
@@ -305,6 +544,7 @@ class AngleSearch {
       // this angle cannot replace it.
       if (best.found() && neg_dist_sum < best.neg_dist_sum) return;
     }
+    if (configs.empty()) return;
     AngleCandidate candidate;
     candidate.neg_dist_sum = neg_dist_sum;
     candidate.min_distance_mm = least;
@@ -314,47 +554,96 @@ class AngleSearch {
     best.p_NS = p_NS;
     best.neg_dist_sum = neg_dist_sum;
     best.min_distance_mm = least;
+    best.ik_cut = cut;
   }
 
   const InsertionInputs& in_;
   const StudyParameters& params_;
+  const InsertionOptions& opt_;
   const ManikinModel& model_;
   const HandInfo& hand_;
   PoseEvaluator evaluator_;
   IkProblem base_problem_;
+  RigidHand rigid_;
+  std::vector<int> all_shapes_;
+  std::vector<Eigen::Isometry3d> body_poses_;  // scratch for the rigid hand's queries
+  Eigen::Vector3d medial_W_ = Eigen::Vector3d::UnitY();
   IkSolver* ik_ = nullptr;
   IkResult last_ik_;
   Counters counters_;
 };
 
 // Dense check of a motion, up to its first configuration that is in
-// collision or reached through a collision (first_bad; size() if none): the
-// least signed distance over the part before it, at every configuration and
-// between consecutive ones.
+// collision with an obstacle or with the body itself, or reached through such
+// a collision (first_bad; size() if none): the least signed distances over
+// the part before it, at every configuration and between consecutive ones.
 struct DenseCheck {
   double min_distance_mm = std::numeric_limits<double>::infinity();
+  double min_self_distance_mm = std::numeric_limits<double>::infinity();
   std::size_t first_bad = 0;
+  bool bad_is_self = false;  // the first bad configuration touches the body, not an obstacle
+  ShapeDistance contact;     // at first_bad: the shape and obstacle (or the two self shapes)
 };
 
-DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& motion) {
+// The least obstacle and self distances between qa and qb (qa excluded, qb
+// included), sampled so that no shape moves more than step_mm.
+struct StepDistances {
+  double obstacle_mm = std::numeric_limits<double>::infinity();
+  double self_mm = std::numeric_limits<double>::infinity();
+  ShapeDistance obstacle_contact, self_contact;
+};
+
+StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb,
+                            double step_mm, double obstacle_bound, double self_bound) {
+  StepDistances out;
+  const int substeps = qa ? eval.substepsFor(*qa, qb, step_mm) : 1;
+  for (int k = 1; k <= substeps; ++k) {
+    const Eigen::VectorXd q = qa ? Eigen::VectorXd(*qa + (static_cast<double>(k) / substeps) * (qb - *qa)) : qb;
+    const ShapeDistance d = eval.signedDistance(q, obstacle_bound);
+    if (d.distance_mm < out.obstacle_mm) {
+      out.obstacle_mm = d.distance_mm;
+      out.obstacle_contact = d;
+    }
+    ShapeDistance pair;
+    const double self = eval.selfDistance(q, self_bound, &pair);
+    if (self < out.self_mm) {
+      out.self_mm = self;
+      out.self_contact = pair;
+    }
+    if (out.obstacle_mm <= 0.0 || out.self_mm <= 0.0) break;
+  }
+  return out;
+}
+
+DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& motion, const InsertionOptions& opt) {
   DenseCheck out;
   out.first_bad = motion.size();
   for (std::size_t k = 0; k < motion.size(); ++k) {
-    // Bounded by the least distance so far: the least stays exact.
-    const double bound = std::max(out.min_distance_mm, 0.0);
-    double d = eval.signedDistance(motion[k], bound).distance_mm;
-    if (k > 0 && d > 0.0) {
-      const int substeps = eval.substepsFor(motion[k - 1], motion[k], kDenseStepMm);
-      d = std::min(d, eval.interpolatedDistance(motion[k - 1], motion[k], substeps, bound));
-    }
-    if (d <= 0.0) {
+    // Bounded by the least distances so far: the least stay exact.
+    const StepDistances d =
+        stepDistances(eval, k > 0 ? &motion[k - 1] : nullptr, motion[k], opt.dense_step_mm,
+                      std::max(out.min_distance_mm, 0.0), std::max(out.min_self_distance_mm, opt.self_contact_mm));
+    if (d.obstacle_mm <= 0.0 || d.self_mm <= opt.self_contact_mm) {
       out.first_bad = k;
-      if (k == 0) out.min_distance_mm = d;
+      out.bad_is_self = d.obstacle_mm > 0.0;
+      out.contact = out.bad_is_self ? d.self_contact : d.obstacle_contact;
+      if (k == 0) out.min_distance_mm = d.obstacle_mm;
       break;
     }
-    out.min_distance_mm = std::min(out.min_distance_mm, d);
+    out.min_distance_mm = std::min(out.min_distance_mm, d.obstacle_mm);
+    out.min_self_distance_mm = std::min(out.min_self_distance_mm, d.self_mm);
   }
   return out;
+}
+
+// Which part of the hand, or which link, a body shape is.
+std::string shapePart(const AngleSearch& search, const ManikinModel& model, int shape) {
+  const RigidHand& hand = search.rigid();
+  for (std::size_t k = 0; k < hand.shapes.size(); ++k) {
+    if (hand.shapes[k] == shape) return hand.part[k];
+  }
+  return shape >= 0 && shape < static_cast<int>(model.body.shapes.size()) ? model.body.shapes[shape].link_name
+                                                                         : "body";
 }
 
 // Section 4.2, last paragraphs: remove every configuration from the first one
@@ -365,7 +654,9 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   PoseEvaluator& eval = search.evaluator();
   const ManikinModel& model = eval.model();
   const HandInfo& hand = model.hand(in.side);
+  const InsertionOptions& opt = in.options;
   const Eigen::Vector3d& p_N = in.waypoints.back();
+  const Eigen::Vector3d direction = (p_N - c.p_T).normalized();
 
   Motion m;
   m.theta_deg = sweepAngleDeg(in.study->parameters, c.angle_index);
@@ -375,66 +666,76 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   m.neg_dist_sum = c.neg_dist_sum;
   m.configurations = c.trace;
   m.configurations.insert(m.configurations.end(), c.insertion.begin(), c.insertion.end());
-  const DenseCheck check = denseCheck(eval, m.configurations);
+  const DenseCheck check = denseCheck(eval, m.configurations, opt);
+  if (check.first_bad < m.configurations.size()) {
+    const Eigen::Vector3d tip = eval.framePosition(m.configurations[check.first_bad], hand.end_effector);
+    m.first_contact_depth_mm = (tip - c.p_T).dot(direction);
+    m.first_contact_shape = shapePart(search, model, check.contact.shape);
+    m.first_contact_obstacle = check.bad_is_self ? "the manikin's own " + shapePart(search, model, check.contact.obstacle)
+                                                 : search.obstacleName(check.contact.obstacle);
+    m.first_contact_point_W = check.contact.p_W_obstacle;
+  }
   m.configurations.resize(std::max<std::size_t>(check.first_bad, 1));
   // What is appended from here on is checked as densely before it is kept,
-  // so the motion's least distance is kept up to date rather than re-checked.
+  // so the motion's least distances are kept up to date rather than re-checked.
   double least = check.min_distance_mm;
+  double least_self = check.min_self_distance_mm;
+  const auto stepFree = [&](const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double* obstacle_mm) {
+    const StepDistances d = stepDistances(eval, &qa, qb, opt.dense_step_mm, std::max(least, 0.0),
+                                          std::max(least_self, opt.self_contact_mm));
+    if (d.obstacle_mm <= 0.0 || d.self_mm <= opt.self_contact_mm) return false;
+    least = std::min(least, d.obstacle_mm);
+    least_self = std::min(least_self, d.self_mm);
+    if (obstacle_mm) *obstacle_mm = d.obstacle_mm;
+    return true;
+  };
 
   Eigen::VectorXd q = m.configurations.back();
   Eigen::Vector3d tip = eval.framePosition(q, hand.end_effector);
-  const Eigen::Vector3d direction = (p_N - c.p_T).normalized();
-  double step = kDragStepMm;
-  for (int k = 0; k < kDragMaxSteps && step >= kDragMinStepMm; ++k) {
+  double step = opt.drag_step_mm;
+  for (int k = 0; k < opt.drag_max_steps && step >= opt.drag_min_step_mm; ++k) {
     const Eigen::Vector3d remaining = p_N - tip;
-    if (remaining.norm() < kDragMinStepMm) break;
+    if (remaining.norm() < opt.drag_min_step_mm) break;
     const Eigen::Vector3d target = tip + std::min(step, remaining.norm()) * remaining.normalized();
-    const Eigen::VectorXd q_new = search.predictManikinConfig(q, target, c.theta_rad, true, nullptr);
+    // The wrist rotation stays where the insertion left it.
+    const Eigen::VectorXd q_new = search.predictManikinConfig(q, target, q[hand.wrist_rotation], true, nullptr);
     const Eigen::Vector3d tip_new = eval.framePosition(q_new, hand.end_effector);
     // Progress is toward p_N itself, not only along the insertion: a shifted
     // sample (p_NS) may end beside p_N, and the drag must be able to bring the
-    // fingertip back sideways.
-    double d_new = -1.0;
-    if ((p_N - tip_new).norm() < remaining.norm() - 0.1) {
-      const double bound = std::max(least, 0.0);  // the least stays exact, contacts are always seen
-      d_new = eval.signedDistance(q_new, bound).distance_mm;
-      if (d_new > 0.0) {
-        d_new = std::min(d_new, eval.interpolatedDistance(q, q_new, eval.substepsFor(q, q_new, kDenseStepMm), bound));
-      }
-    }
-    if (d_new <= 0.0) {
+    // fingertip back sideways. An unreached solve is never kept.
+    const bool closer = search.reached() && (p_N - tip_new).norm() < remaining.norm() - 0.1;
+    if (!closer || !stepFree(q, q_new, nullptr)) {
       step *= 0.5;
       continue;
     }
-    least = std::min(least, d_new);
     m.configurations.push_back(q_new);
     q = q_new;
     tip = tip_new;
-    step = std::min(step * 1.5, kDragMaxStepMm);
+    step = std::min(step * 1.5, opt.drag_max_step_mm);
   }
   // (1) the clearance: settle at the reached fingertip position with the
   // repulsive potential on, kept when it adds clearance.
   double goal_clearance = eval.signedDistance(q).distance_mm;
-  const Eigen::VectorXd q_settled = search.predictManikinConfig(q, tip, c.theta_rad, true, nullptr);
-  if ((eval.framePosition(q_settled, hand.end_effector) - tip).norm() < 0.5) {
+  const Eigen::VectorXd q_settled = search.predictManikinConfig(q, tip, q[hand.wrist_rotation], true, nullptr);
+  if (search.reached() && (eval.framePosition(q_settled, hand.end_effector) - tip).norm() < 0.5) {
     const double d_settled = eval.signedDistance(q_settled).distance_mm;
-    if (d_settled > goal_clearance) {
-      const double d_between = eval.interpolatedDistance(q, q_settled, eval.substepsFor(q, q_settled, kDenseStepMm));
-      if (d_between > 0.0) {
-        m.configurations.push_back(q_settled);
-        least = std::min({least, d_settled, d_between});
-        goal_clearance = d_settled;
-      }
+    if (d_settled > goal_clearance && stepFree(q, q_settled, nullptr)) {
+      m.configurations.push_back(q_settled);
+      goal_clearance = d_settled;
     }
   }
 
-  m.collision_free = check.first_bad > 0;  // the kept prefix is free, and so is all that was appended
+  // The kept prefix is free, and so is all that was appended; a motion bad
+  // from its first configuration on is bad in the way that configuration is.
+  m.collision_free = check.first_bad > 0 || check.bad_is_self;
+  m.self_collision_free = check.first_bad > 0 || !check.bad_is_self;
   m.min_signed_distance_mm = least;
+  m.min_self_distance_mm = least_self;
   m.goal_clearance_mm = goal_clearance;
   const Eigen::Vector3d p_final = eval.framePosition(m.configurations.back(), hand.end_effector);
   m.insertion_depth_mm = (p_final - c.p_T).dot(direction);
   const auto& gap = in.study->task.gap;
-  m.inside_gap = gap ? gapContains(*gap, p_final) : m.insertion_depth_mm >= 20.0;
+  m.inside_gap = gap ? gapContains(*gap, p_final) : m.insertion_depth_mm >= opt.depth_without_gap_mm;
   return m;
 }
 
@@ -455,8 +756,144 @@ void parallelFor(int count, int threads, MakeWorker make_worker, Work work) {
 
 void addCounters(Counters& to, const Counters& from) {
   to.ik_solves += from.ik_solves;
+  to.ik_failures += from.ik_failures;
   to.distance_queries += from.distance_queries;
   to.segment_tests += from.segment_tests;
+  to.hand_sweeps += from.hand_sweeps;
+}
+
+// Why no angle gave an insertion to score, in a designer's words: which
+// step stopped most angles, with the details of one.
+std::string searchFailure(const std::vector<AngleReport>& angles, std::size_t count) {
+  int unseen = 0, ik = 0, aligned = 0, blocked_lines = 0, sampled = 0;
+  const AngleReport* deepest = nullptr;
+  const AngleReport* example_aligned = nullptr;
+  const AngleReport* example_ik = nullptr;
+  for (const AngleReport& a : angles) {
+    if (a.note.rfind("no waypoint", 0) == 0) {
+      ++unseen;
+    } else if (a.note.rfind("IK could not", 0) == 0) {
+      ++ik;
+      example_ik = &a;
+    } else if (a.note.rfind("the hand, aligned", 0) == 0) {
+      ++aligned;
+      example_aligned = &a;
+    } else if (a.blocked_p_T > 0) {
+      ++blocked_lines;
+    } else {
+      ++sampled;
+      if (!std::isnan(a.blocked_depth_mm) && (!deepest || a.blocked_depth_mm > deepest->blocked_depth_mm)) deepest = &a;
+    }
+  }
+  const std::string of = " of " + std::to_string(count) + " roll angles";
+  if (unseen == static_cast<int>(count)) return "no waypoint of the sphere path sees the goal p_G";
+  std::string why = "no insertion to try at any roll angle:";
+  std::string sep = " ";
+  if (sampled > 0) {
+    why += sep + std::to_string(sampled) + of + " found no shifted insertion the hand passes";
+    if (deepest) {
+      char text[160];
+      std::snprintf(text, sizeof text, " (deepest at theta %.0f deg: the %s met '%s' %.0f mm past p_T)",
+                    deepest->theta_deg, deepest->blocking_shape.c_str(), deepest->blocking_obstacle.c_str(),
+                    deepest->blocked_depth_mm);
+      why += text;
+    }
+    sep = "; ";
+  }
+  if (aligned > 0) {
+    why += sep + std::to_string(aligned) + of + ": " + example_aligned->note;
+    sep = "; ";
+  }
+  if (blocked_lines > 0) {
+    why += sep + std::to_string(blocked_lines) + of + ": the fingers' lines from p_T to p_G hit an obstacle";
+    sep = "; ";
+  }
+  if (ik > 0) {
+    why += sep + std::to_string(ik) + of + " (IK failures decided these): " + example_ik->note;
+    sep = "; ";
+  }
+  if (unseen > 0) why += sep + std::to_string(unseen) + of + ": no waypoint sees p_G";
+  return why;
+}
+
+// The free width of the opening across `direction_W` at p_W: for chords
+// through p_W in the plane normal to the direction, every 15 degrees, the
+// distance to the obstacles either way (sphere tracing); the narrowest and
+// the widest chord, mm (capped at kMaxChordMm each way).
+std::pair<double, double> openingWidths(CollisionWorld& world, const Eigen::Vector3d& p_W,
+                                        const Eigen::Vector3d& direction_W) {
+  constexpr double kMaxChordMm = 500.0;
+  const Eigen::Vector3d d = direction_W.normalized();
+  const Eigen::Vector3d a = d.unitOrthogonal();
+  const Eigen::Vector3d b = d.cross(a);
+  const auto reach = [&](const Eigen::Vector3d& w) {
+    double t = 0.0;
+    for (int k = 0; k < 200 && t < kMaxChordMm; ++k) {
+      const double clear = world.sphereDistance(p_W + t * w, 0.0);
+      if (clear < 0.05) break;
+      t += clear;
+    }
+    return std::min(t, kMaxChordMm);
+  };
+  double narrowest = std::numeric_limits<double>::infinity(), widest = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    const double phi = k * std::numbers::pi / 12.0;
+    const Eigen::Vector3d w = std::cos(phi) * a + std::sin(phi) * b;
+    const double chord = reach(w) + reach(-w);
+    narrowest = std::min(narrowest, chord);
+    widest = std::max(widest, chord);
+  }
+  return {narrowest, widest};
+}
+
+// Why the best insertion did not succeed, in a designer's words: where the
+// hand stopped, what touched what, how wide the opening is there against the
+// hand's thickness and breadth, how far the fingertip is from the gap.
+std::string insertionFailure(AngleSearch& search, const InsertionInputs& in, const Motion& best) {
+  PoseEvaluator& eval = search.evaluator();
+  const ManikinModel& model = eval.model();
+  const HandInfo& hand = model.hand(in.side);
+  const Eigen::Vector3d tip = eval.framePosition(best.configurations.back(), hand.end_effector);
+  char text[512];
+  std::string why;
+  if (!best.collision_free || !best.self_collision_free) {
+    std::snprintf(text, sizeof text, "the motion at theta %.0f deg is not free from its first configuration on (%s)",
+                  best.theta_deg, best.first_contact_obstacle.c_str());
+    return text;
+  }
+  const double depth = std::max(0.0, best.insertion_depth_mm);
+  if (!best.first_contact_obstacle.empty()) {
+    std::snprintf(text, sizeof text,
+                  "the hand stopped at the opening: at theta %.0f deg the %s met %s%s%s %.0f mm past p_T, and the "
+                  "fingertip ends %.0f mm past p_T",
+                  best.theta_deg, best.first_contact_shape.c_str(),
+                  best.first_contact_obstacle.rfind("the manikin", 0) == 0 ? "" : "'",
+                  best.first_contact_obstacle.c_str(),
+                  best.first_contact_obstacle.rfind("the manikin", 0) == 0 ? "" : "'",
+                  std::max(0.0, best.first_contact_depth_mm), depth);
+    why = text;
+    if (best.first_contact_obstacle.rfind("the manikin", 0) != 0) {
+      const Eigen::Vector3d direction = (in.waypoints.back() - best.p_T).normalized();
+      const Eigen::Vector3d at = best.p_T + (best.first_contact_point_W - best.p_T).dot(direction) * direction;
+      const auto [narrowest, widest] = openingWidths(eval.world(), at, direction);
+      std::snprintf(text, sizeof text,
+                    "; the opening there is %.0f mm at its narrowest and %.0f mm at its widest, the hand %.0f mm "
+                    "thick at the knuckles and %.0f mm broad",
+                    narrowest, widest, hand.hand_thickness_mm, search.rigid().breadth_mm);
+      why += text;
+    }
+  } else {
+    std::snprintf(text, sizeof text, "at theta %.0f deg the fingertip went %.0f mm past p_T without touching anything",
+                  best.theta_deg, depth);
+    why = text;
+  }
+  const auto& gap = in.study->task.gap;
+  if (gap) {
+    std::snprintf(text, sizeof text, "; it ends %.0f mm from p_G, outside the gap box", (in.waypoints.back() - tip).norm());
+  } else {
+    std::snprintf(text, sizeof text, "; success needs %.0f mm", in.options.depth_without_gap_mm);
+  }
+  return why + text;
 }
 
 }  // namespace
@@ -509,17 +946,13 @@ HandPlan planInsertion(const InsertionInputs& in) {
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const AngleCandidate* a, const AngleCandidate* b) { return a->betterThan(*b); });
   if (ranked.empty()) {
-    int visible = 0;
-    for (const auto& a : plan.angles) visible += a.visible ? 1 : 0;
-    plan.reason = visible == 0 ? "no waypoint of the sphere path sees the goal p_G at any wrist angle"
-                               : "at every wrist angle where p_G was visible, every shifted insertion segment "
-                                 "hit an obstacle in the line-segment test (Fig. 6)";
+    plan.reason = searchFailure(plan.angles, angles.size());
     return plan;
   }
 
   // Trim and improve the best few, in parallel; the chosen plan is the best
   // by negDistSum among those that succeed, else the best by negDistSum.
-  const int keep = std::min<int>(static_cast<int>(ranked.size()), std::max(params.top_n, 3));
+  const int keep = std::min<int>(static_cast<int>(ranked.size()), std::max(params.top_n, in.options.min_improved));
   std::vector<Motion> motions(keep);
   const auto improve_start = Clock::now();
   std::vector<Counters> improve_counters(keep);
@@ -539,12 +972,8 @@ HandPlan planInsertion(const InsertionInputs& in) {
   motions.resize(std::min<std::size_t>(motions.size(), static_cast<std::size_t>(params.top_n)));
   plan.alternatives = std::move(motions);
   if (!plan.success()) {
-    const Motion& best = plan.alternatives.front();
-    plan.reason = !best.collision_free
-                      ? "the least-penetrating insertion could not be made collision free"
-                      : "the collision-free part of the best insertion ends outside the gap (fingertip " +
-                            std::to_string(static_cast<int>(std::lround(best.insertion_depth_mm))) +
-                            " mm past p_T)";
+    Worker w = make_worker();
+    plan.reason = insertionFailure(*w.search, in, plan.alternatives.front());
   }
   return plan;
 }

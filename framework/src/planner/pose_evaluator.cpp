@@ -23,6 +23,29 @@ ShapeDistance PoseEvaluator::signedDistance(const Eigen::VectorXd& q, double max
   return world_->minBodyDistance(query);
 }
 
+double PoseEvaluator::selfDistance(const Eigen::VectorXd& q, double max_distance_mm, ShapeDistance* pair) {
+  place(q);
+  ++distance_queries_;
+  world_->selfDistances(max_distance_mm, self_scratch_);
+  ShapeDistance least;
+  for (const ShapeDistance& d : self_scratch_) {
+    if (d.distance_mm < least.distance_mm) least = d;
+  }
+  if (pair) *pair = least;
+  return least.distance_mm;
+}
+
+ShapeDistance PoseEvaluator::shapesDistance(std::span<const Eigen::Isometry3d> X_WS, std::span<const int> shapes,
+                                            double max_distance_mm) {
+  world_->setBodyPoses(X_WS);
+  ++distance_queries_;
+  DistanceQuery query;
+  query.all = false;
+  query.shapes = shapes;
+  query.max_distance_mm = max_distance_mm;
+  return world_->minBodyDistance(query);
+}
+
 double PoseEvaluator::interpolatedDistance(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int substeps,
                                            double max_distance_mm) {
   double least = std::numeric_limits<double>::infinity();

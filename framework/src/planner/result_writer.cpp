@@ -95,8 +95,14 @@ json anglesJson(const HandPlan& plan) {
                 {"valid_samples", a.valid_samples},
                 {"attempts", a.attempts},
                 {"neg_dist_sum", a.neg_dist_sum ? json(*a.neg_dist_sum) : json(nullptr)},
-                {"p_T_index", a.p_T_index >= 0 ? json(a.p_T_index) : json(nullptr)}};
+                {"p_T_index", a.p_T_index >= 0 ? json(a.p_T_index) : json(nullptr)},
+                {"line_valid", a.line_valid},
+                {"hand_rejected", a.hand_rejected},
+                {"ik_failures", a.ik_failures}};
     if (!a.note.empty()) row["note"] = a.note;
+    if (!a.blocking_obstacle.empty()) {
+      row["blocked"] = {{"obstacle", a.blocking_obstacle}, {"hand_part", a.blocking_shape}, {"depth", a.blocked_depth_mm}};
+    }
     out.push_back(row);
   }
   return out;
@@ -123,6 +129,13 @@ json handSummary(const Study& study, const ManikinModel& model, const HandPlan& 
   out["goal_clearance"] = m.goal_clearance_mm;
   out["neg_dist_sum"] = m.neg_dist_sum;
   out["collision_free"] = m.collision_free;
+  out["self_collision_free"] = m.self_collision_free;
+  out["min_self_distance"] = m.min_self_distance_mm;
+  if (!m.first_contact_obstacle.empty()) {
+    out["first_contact"] = {{"obstacle", m.first_contact_obstacle},
+                            {"hand_part", m.first_contact_shape},
+                            {"depth", m.first_contact_depth_mm}};
+  }
   out["p_T"] = vec(m.p_T);
   out["p_TS"] = vec(m.p_TS);
   out["p_NS"] = vec(m.p_NS);
@@ -226,6 +239,8 @@ json resultJson(const Study& study, const PreparedStudy& prepared, const RunReco
                               {"insertion_depth", m.insertion_depth_mm},
                               {"goal_clearance", m.goal_clearance_mm},
                               {"min_signed_distance", m.min_signed_distance_mm},
+                              {"collision_free", m.collision_free},
+                              {"self_collision_free", m.self_collision_free},
                               {"neg_dist_sum", m.neg_dist_sum},
                               {"goal_configuration", configurationJson(model, m.configurations.back())}});
     }
@@ -236,6 +251,8 @@ json resultJson(const Study& study, const PreparedStudy& prepared, const RunReco
       out["goal_geometry"] = geometryJson(model, q_goal);
     }
     out["counts"] = {{"ik_solves", chosen->counters.ik_solves},
+                     {"ik_failures", chosen->counters.ik_failures},
+                     {"hand_sweeps", chosen->counters.hand_sweeps},
                      {"distance_queries", chosen->counters.distance_queries},
                      {"segment_tests", chosen->counters.segment_tests}};
   } else {
@@ -263,6 +280,18 @@ json resultJson(const Study& study, const PreparedStudy& prepared, const RunReco
                           {"p_I", waypoints.empty() ? json(nullptr) : waypoints.front()},
                           {"p_G", vec(study.task.goal_mm)},
                           {"waypoints", waypoints}};
+  }
+  const auto reach = record.reach.find(side);
+  if (reach != record.reach.end()) {
+    json& sphere_path = out["sphere_path"];
+    const auto q_I = record.q_I.find(side);
+    if (q_I != record.q_I.end()) {
+      const Eigen::Vector3d p_I = eval.framePosition(q_I->second, model.hand(side).end_effector);
+      sphere_path["direct_distance"] = (study.task.goal_mm - p_I).norm();
+    }
+    const ReachBall& r = reach->second;
+    sphere_path["reach_bound"] = {{"center", vec(r.center_W)}, {"radius", r.radius_mm}, {"arm", r.arm_mm},
+                                  {"trunk", r.trunk_mm},       {"lean", r.lean_mm},     {"goal_inside", r.contains(study.task.goal_mm)}};
   }
   json timing = json::object();
   for (const auto& [stage, seconds] : record.timing_s) timing[stage] = seconds;

@@ -12,6 +12,7 @@
 #include "narrowgap/planner/insertion_planner.h"
 #include "narrowgap/planner/path_resampling.h"
 #include "narrowgap/planner/progress.h"
+#include "narrowgap/planner/reach.h"
 #include "narrowgap/planner/result_writer.h"
 #include "narrowgap/planner/study_setup.h"
 
@@ -24,6 +25,24 @@ double secondsSince(Clock::time_point start) {
 }
 
 const char* sideName(Side side) { return side == Side::kRight ? "right" : "left"; }
+
+constexpr double kSpherePathGuardS = 30.0;
+
+std::string mmText(double value) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(0) << value;
+  return s.str();
+}
+
+// "p_G lies 120 mm beyond the right hand's reach: ..."
+std::string outOfReach(Side side, const ReachBall& reach, const Eigen::Vector3d& goal) {
+  std::string why = std::string("the goal p_G lies ") + mmText(reach.beyondMm(goal)) + " mm beyond the " +
+                    sideName(side) + " hand's reach: it is " + mmText((goal - reach.center_W).norm()) +
+                    " mm from the " + sideName(side) + " shoulder girdle (sternoclavicular joint), the arm stretched reaches " +
+                    mmText(reach.arm_mm) + " mm, bending the spine adds " + mmText(reach.trunk_mm) + " mm";
+  if (reach.lean_mm > 0.0) why += " and leaning over the locked foot " + mmText(reach.lean_mm) + " mm";
+  return why + " (" + mmText(reach.radius_mm) + " mm in all); move the manikin closer or the goal";
+}
 
 // The hand's initial configuration q_I: the study's posture, with the
 // fingertip dragged to task.start when one is given (the paper's "the user
@@ -107,6 +126,13 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
       continue;
     }
     record.q_I[side] = *q_I;
+    // The hand's reach bounds the sphere path; a goal outside it needs no search.
+    const ReachBall reach = handReach(*prepared.model, side, *q_I, study.manikin.foot_lock);
+    record.reach[side] = reach;
+    if (!reach.contains(study.task.goal_mm)) {
+      reasons.push_back(outOfReach(side, reach, study.task.goal_mm));
+      continue;
+    }
     PathRequest request;
     request.start_W = fingertip(*prepared.model, side, *q_I);
     request.goal_W = study.task.goal_mm;
@@ -114,6 +140,10 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
     request.preferred_clearance_mm = study.parameters.preferred_clearance_mm;
     request.bounds = prepared.scene->workspace;
     request.seed = study.parameters.seed;
+    request.reach_center_W = reach.center_W;
+    request.reach_radius_mm = reach.radius_mm;
+    // The planners stop on budgets of iterations; this only guards against a runaway one.
+    request.time_limit_s = kSpherePathGuardS;
     const auto path_start = Clock::now();
     PathResult path = prepared.backends.planner->plan(request, *prepared.backends.collision);
     path_time += secondsSince(path_start);

@@ -89,6 +89,24 @@ const std::string& obstacleName(const SceneGeometry& scene, int index) {
   return index >= 0 && index < static_cast<int>(scene.obstacles.size()) ? scene.obstacles[index].name : unknown;
 }
 
+// The roll sweep theta_min..theta_max within the hand's wrist rotation
+// limits: the roll is made mostly by that joint.
+void checkRollRange(const Study& study, const ManikinModel& model, Side side) {
+  const Link& wrist = model.links[model.hand(side).wrist_rotation];
+  const double lo = wrist.lower / kDegToRad, hi = wrist.upper / kDegToRad;
+  const StudyParameters& p = study.parameters;
+  for (const char* key : {"theta_min", "theta_max"}) {
+    const double value = std::string(key) == "theta_min" ? p.theta_min_deg : p.theta_max_deg;
+    if (value < lo - 1e-9 || value > hi + 1e-9) {
+      const std::string dotted = std::string("parameters.") + key;
+      throw errorAt(study.where(dotted), dotted,
+                    "expected a value within the " + std::string(side == Side::kRight ? "right" : "left") +
+                        " hand's wrist rotation limits " + wrist.joint_name + " [" + std::to_string(lo) + ", " +
+                        std::to_string(hi) + "] deg of manikin " + model.name + ", got " + std::to_string(value));
+    }
+  }
+}
+
 // Bad input that only the collision backend can see: the sphere S at the goal
 // and at the start, the manikin at its initial configuration.
 void checkTaskGeometry(const Study& study, const PreparedStudy& prepared) {
@@ -159,6 +177,7 @@ PreparedStudy prepareStudy(const Study& study, const PluginRegistry& registry) {
   } else {
     prepared.hands = {study.task.hand == "left" ? Side::kLeft : Side::kRight};
   }
+  for (Side side : prepared.hands) checkRollRange(study, model, side);
   checkTaskGeometry(study, prepared);
   return prepared;
 }

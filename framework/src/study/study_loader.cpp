@@ -135,6 +135,9 @@ void readStack(const SourceNode& node, StackSpec* out) {
   if (const SourceNode* e = s.find("planner")) readStackEntry(*e, "stack.planner", &out->planner);
 }
 
+// More roll angles than this is a typo (a step of 1e-8 degrees), not a study.
+constexpr int kMaxRollAngles = 3600;
+
 void readParameters(const SourceNode& node, StudyParameters* out) {
   const MapReader p(
       node, "parameters",
@@ -146,8 +149,10 @@ void readParameters(const SourceNode& node, StudyParameters* out) {
   auto integer = [&](const char* key, int* value, const Bounds& bounds) {
     if (const SourceNode* n = p.find(key)) *value = readInt(*n, p.childKey(key), bounds);
   };
-  number("theta_min", &out->theta_min_deg, Bounds::closed(-90.0, 90.0));
-  number("theta_max", &out->theta_max_deg, Bounds::closed(-90.0, 90.0));
+  // Within +-180 here; within the hand's wrist rotation limits once the
+  // manikin is built (prepareStudy).
+  number("theta_min", &out->theta_min_deg, Bounds::closed(-180.0, 180.0));
+  number("theta_max", &out->theta_max_deg, Bounds::closed(-180.0, 180.0));
   if (out->theta_min_deg > out->theta_max_deg) {
     const bool max_written = p.find("theta_max") != nullptr;
     const SourceNode& at = max_written ? *p.find("theta_max") : *p.find("theta_min");
@@ -158,9 +163,19 @@ void readParameters(const SourceNode& node, StudyParameters* out) {
                            "), got " + at.scalar);
   }
   number("theta_step", &out->theta_step_deg, Bounds::above(0.0));
+  const double range = out->theta_max_deg - out->theta_min_deg;
+  if (range > 0.0 && (out->theta_step_deg > range || range / out->theta_step_deg > kMaxRollAngles)) {
+    const SourceNode* at = p.find("theta_step");
+    if (!at) at = p.find("theta_max") ? p.find("theta_max") : p.find("theta_min");
+    fail(*at, p.childKey(p.find("theta_step") ? "theta_step" : (p.find("theta_max") ? "theta_max" : "theta_min")),
+         "expected theta_step in [" + study_detail::formatNumber(range / kMaxRollAngles) + ", " +
+             study_detail::formatNumber(range) + "] (at most the range theta_max - theta_min = " +
+             study_detail::formatNumber(range) + " deg, at most " + std::to_string(kMaxRollAngles) +
+             " angles), got " + study_detail::formatNumber(out->theta_step_deg));
+  }
   integer("n1", &out->n1, Bounds::atLeast(1));
   integer("n2", &out->n2, Bounds::atLeast(1));
-  number("sigma", &out->sigma_mm, Bounds::atLeast(0.0));
+  number("sigma", &out->sigma_mm, Bounds::above(0.0));
   number("sphere_diameter", &out->sphere_diameter_mm, Bounds::above(0.0));
   number("preferred_clearance", &out->preferred_clearance_mm, Bounds::atLeast(0.0));
   number("waypoint_spacing", &out->waypoint_spacing_mm, Bounds::above(0.0));

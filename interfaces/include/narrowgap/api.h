@@ -3,11 +3,13 @@
 // The API version is compiled into every plugin descriptor. The host refuses a
 // plugin whose major version differs from its own (the binary layout of the
 // interfaces may have changed); a plugin with a newer minor version than the
-// host is refused as well, an older minor version is accepted.
+// host is refused as well, an older minor version is accepted. Minor versions
+// only append fields to the request structs a host fills in (1.1:
+// PathRequest::reach_center_W, reach_radius_mm).
 #pragma once
 
 #define NARROWGAP_API_VERSION_MAJOR 1
-#define NARROWGAP_API_VERSION_MINOR 0
+#define NARROWGAP_API_VERSION_MINOR 1
 
 #if defined(_WIN32)
 #define NARROWGAP_EXPORT __declspec(dllexport)

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,11 +38,16 @@ struct PathRequest {
   double time_limit_s = 2.0;
   Aabb bounds;  // where the sphere's centre may go
   std::uint64_t seed = 1;
+  // (API 1.1) The hand's reach: a ball the sphere's centre must not leave, so
+  // that no route goes where the arm cannot follow; radius infinity for none.
+  // The host computes it from the manikin (docs/planner.md, "The reach").
+  Eigen::Vector3d reach_center_W = Eigen::Vector3d::Zero();
+  double reach_radius_mm = std::numeric_limits<double>::infinity();
 };
 
 enum class PathStatus {
   kSolved,
-  kNoPath,        // none found within the time limit
+  kNoPath,        // none found within the planner's budget
   kInvalidStart,  // the sphere at the start touches an obstacle or leaves the bounds
   kInvalidGoal,
   kFailed,        // internal failure; message says why

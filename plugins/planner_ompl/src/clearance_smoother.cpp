@@ -38,7 +38,7 @@ bool climbAbove(SphereProbe& probe, Eigen::Vector3d& p, double& d, double target
     bool moved = false;
     for (double step = std::clamp(target - d + 0.05, 0.02, 1.0); step > 1e-3 && !moved; step *= 0.5) {
       const Eigen::Vector3d c = p + step * g;
-      if (!probe.bounds().contains(c)) continue;
+      if (!probe.inside(c)) continue;
       const double d_c = probe.clearance(c);
       if (d_c > d) {
         p = c;
@@ -117,7 +117,7 @@ Polyline smoothForClearance(SphereProbe& probe, const Polyline& path, const Smoo
         // A point short of the preferred clearance may only gain clearance; one
         // that has it may move (to straighten the path) as long as it keeps it.
         const bool better = deficit > 0.0 ? d_c > d[i] + 1e-6 : d_c >= preferred;
-        if (better && d_c > probe.marginMm() && probe.bounds().contains(c) &&
+        if (better && d_c > probe.marginMm() && probe.inside(c) &&
             segmentFree(probe, q[i - 1], d[i - 1], c, d_c, settings.check_spacing_mm) &&
             segmentFree(probe, c, d_c, q[i + 1], d[i + 1], settings.check_spacing_mm)) {
           q[i] = c;

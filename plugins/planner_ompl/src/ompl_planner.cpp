@@ -15,9 +15,6 @@
 namespace narrowgap::ompl_planner {
 namespace {
 
-// Share of the time limit the OMPL search may use; the rest is kept for the
-// post-processing, which an anytime planner would otherwise never reach.
-constexpr double kSearchShare = 0.85;
 constexpr double kRetractSpacingMm = 2.0;  // waypoint spacing of a retracted path
 // The optimizing planner's search: its own seed streams, its budget for a first
 // solution, and the share of its samples drawn around the feasible path.
@@ -25,6 +22,11 @@ constexpr std::uint64_t kOptimizerAttempt = 1'000'000'000;  // beyond any count 
 constexpr std::uint64_t kSimplifierAttempt = kOptimizerAttempt + 1;
 constexpr std::uint64_t kOptimizerFirstSolutionIterations = 20000;
 constexpr double kHintFraction = 0.3;
+// Seed streams of the routes: route r uses attempts r * kAttemptsPerRoute + 1, ...
+constexpr std::uint64_t kAttemptsPerRoute = 10'000;
+// A route this close to the straight distance cannot be bettered by much: no
+// further routes are searched.
+constexpr double kGoodEnoughRatio = 1.05;
 
 unsigned int defaultImprovementIterations(const std::string& algorithm) {
   if (algorithm == "RRTstar") return 1000;
@@ -53,33 +55,56 @@ PathResult failure(PathStatus status, std::string message) {
 struct SearchAttempts {
   Polyline path;        // valid for the request's sphere; empty when nothing was found
   std::string summary;  // what was tried
+  // When only a shrunk sphere found a route: the width of free space at its
+  // narrowest point (twice the least centre clearance along it), mm; else NaN.
+  double narrowest_passage_mm = std::numeric_limits<double>::quiet_NaN();
+  bool stopped_by_time = false;
 };
+
+// Twice the least clearance of a point along the path: the width of the
+// narrowest passage the path goes through, mm.
+double narrowestPassageMm(CollisionWorld& world, const Polyline& path, double spacing_mm) {
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 1; s < path.size(); ++s) {
+    const int n = std::max(1, static_cast<int>(std::ceil((path[s] - path[s - 1]).norm() / spacing_mm)));
+    for (int i = 0; i <= n; ++i) {
+      least = std::min(least, world.sphereDistance(path[s - 1] + (path[s] - path[s - 1]) * (double(i) / n), 0.0));
+    }
+  }
+  return 2.0 * least;
+}
 
 // Attempts in a fixed order, so that which one succeeds depends on iteration
 // counts, not on timing. A sphere shrunk to a share of its radius plans in
 // dilated free space, where narrow passages are wider, and its path is then
 // retracted to the true radius (Hsu et al.'s dilation of free space). The
-// budgets double each round until the deadline.
+// budgets double each round, a bounded number of rounds.
 struct Attempt {
   double radius_share;
   std::uint64_t iterations;
 };
 constexpr Attempt kAttempts[] = {{1.0, 1000}, {0.25, 2000}, {0.1, 4000}};
-constexpr int kMaxBudgetDoublings = 10;
 
+// The first route found by the attempts in order, with budgets doubling each
+// round for `rounds` rounds: a budget of iterations, so the route depends on
+// the seed alone; the deadline only guards against a runaway search.
 SearchAttempts searchFeasible(SphereProbe& probe, CollisionWorld& world, const Eigen::Vector3d& start,
-                              const Eigen::Vector3d& goal, SearchSettings settings, const Deadline& deadline) {
+                              const Eigen::Vector3d& goal, SearchSettings settings, int rounds,
+                              std::uint64_t first_attempt, const Deadline& deadline) {
   SearchAttempts out;
   std::uint64_t total_iterations = 0;
   std::string last_reason;
   int count = 0;
-  for (int round = 0; !deadline.passed(); ++round) {
+  for (int round = 0; round < rounds; ++round) {
     for (const Attempt& a : kAttempts) {
-      if (deadline.passed()) break;
+      if (deadline.passed()) {
+        out.stopped_by_time = true;
+        break;
+      }
       const double radius = a.radius_share * probe.radiusMm();
-      SphereProbe stage(world, radius, checkMargin(radius, settings.check_resolution_mm), probe.bounds());
-      settings.first_solution_iterations = a.iterations << std::min(round, kMaxBudgetDoublings);
-      settings.attempt = static_cast<std::uint64_t>(++count);
+      SphereProbe stage(world, radius, checkMargin(radius, settings.check_resolution_mm), probe.region());
+      settings.first_solution_iterations = a.iterations << round;
+      settings.attempt = first_attempt + static_cast<std::uint64_t>(count++);
       // The same geometry keeps the same objective: clearance grows by the radius removed.
       SearchSettings stage_settings = settings;
       stage_settings.preferred_clearance_mm += probe.radiusMm() - radius;
@@ -91,8 +116,11 @@ SearchAttempts searchFeasible(SphereProbe& probe, CollisionWorld& world, const E
       }
       Polyline path = outcome.path;
       if (a.radius_share < 1.0) {
+        const Polyline shrunk = path;
         path = retractToFree(probe, path, kRetractSpacingMm, settings.check_resolution_mm, deadline);
         if (path.empty()) {
+          const double width = narrowestPassageMm(world, shrunk, settings.check_resolution_mm);
+          if (!(out.narrowest_passage_mm >= width)) out.narrowest_passage_mm = width;
           last_reason = "a path for a sphere of radius " + mm(radius) + " mm could not be retracted to " +
                         mm(probe.radiusMm()) + " mm";
           continue;
@@ -107,6 +135,7 @@ SearchAttempts searchFeasible(SphereProbe& probe, CollisionWorld& world, const E
                     " mm), " + std::to_string(total_iterations) + " iterations";
       return out;
     }
+    if (out.stopped_by_time) break;
   }
   std::string radii;
   for (const Attempt& a : kAttempts) radii += (radii.empty() ? "" : ", ") + mm(a.radius_share * probe.radiusMm());
@@ -168,16 +197,37 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
   if (!std::isfinite(time_limit) || time_limit <= 0.0) {
     return failure(PathStatus::kFailed, "time limit must be positive, got " + mm(time_limit) + " s");
   }
+  const double reach = request.reach_radius_mm;
+  if (!finite(request.reach_center_W) || std::isnan(reach) || reach <= 0.0) {
+    return failure(PathStatus::kFailed, "the reach ball must have a finite centre and a positive radius, got " +
+                                            point(request.reach_center_W) + ", " + mm(reach) + " mm");
+  }
   const Deadline deadline(time_limit);
   const double resolution = options_.check_resolution_mm;
-  SphereProbe probe(world, radius, checkMargin(radius, resolution), bounds);
+  // The box, cut down to the reach ball's own box: the OMPL space samples no
+  // more than it must.
+  Region region;
+  region.box = bounds;
+  region.reach_center_W = request.reach_center_W;
+  region.reach_radius_mm = reach;
+  if (std::isfinite(reach)) {
+    const Eigen::Vector3d extent = Eigen::Vector3d::Constant(reach);
+    region.box.min_mm = bounds.min_mm.cwiseMax(request.reach_center_W - extent);
+    region.box.max_mm = bounds.max_mm.cwiseMin(request.reach_center_W + extent);
+  }
+  SphereProbe probe(world, radius, checkMargin(radius, resolution), region);
 
-  // The end points: inside the bounds and not touching anything.
+  // The end points: inside the region and not touching anything.
   const auto endPointProblem = [&](const Eigen::Vector3d& p, const char* what) -> std::string {
     if (!finite(p)) return std::string(what) + " is not finite";
     if (!bounds.contains(p)) {
       return std::string(what) + " " + point(p) + " lies outside the bounds " + point(bounds.min_mm) + " .. " +
              point(bounds.max_mm);
+    }
+    if (!region.contains(p)) {
+      return std::string(what) + " " + point(p) + " lies " + mm(region.beyondReachMm(p)) +
+             " mm beyond the hand's reach (a ball of radius " + mm(reach) + " mm around " +
+             point(request.reach_center_W) + ")";
     }
     int obstacle = -1;
     const double d = world.sphereDistance(p, radius, &obstacle);
@@ -216,8 +266,11 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
     return finish({start, goal});
   }
 
-  // A feasible path: the straight segment when it is free, else RRTConnect
-  // (in dilated free space if need be).
+  // The route: the straight segment when it is free; else the shortest of
+  // several RRTConnect routes, each shortened by OMPL's simplifier. One
+  // RRTConnect route is whichever way round the obstacles its trees happened
+  // to meet (over a panel rather than through its slot); the shortest of
+  // several independent ones is the route a hand would take.
   const bool optimizing = isOptimizingAlgorithm(options_.algorithm);
   SearchSettings search;
   search.algorithm = "RRTConnect";
@@ -227,30 +280,59 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
   search.preferred_clearance_mm = preferred;
   search.clearance_weight = options_.clearance_weight;
   search.seed = request.seed;
-  const Deadline search_deadline(kSearchShare * deadline.remainingS());
   Polyline feasible;
+  bool stopped_by_time = false;
   if (segmentKeepsClearance(probe, start, goal, 0.0, resolution)) {
     feasible = {start, goal};
     note = "straight segment";
   } else {
-    const SearchAttempts attempts = searchFeasible(probe, world, start, goal, search, search_deadline);
-    if (attempts.path.empty()) {
-      return failure(PathStatus::kNoPath, "no path after " + mm(deadline.elapsedS()) + " s of a " + mm(time_limit) +
-                                              " s limit: " + attempts.summary);
+    const double direct = (goal - start).norm();
+    double best_length = std::numeric_limits<double>::infinity();
+    double longest = 0.0;
+    int found = 0;
+    int tried = 0;
+    std::string first_summary;
+    for (int route = 0; route < options_.routes; ++route) {
+      ++tried;
+      // The first route may take every round (a narrow passage may need the
+      // largest budgets); the others, route_rounds.
+      const SearchAttempts attempts =
+          searchFeasible(probe, world, start, goal, search, route == 0 ? options_.max_rounds : options_.route_rounds,
+                         static_cast<std::uint64_t>(route) * kAttemptsPerRoute + 1, deadline);
+      stopped_by_time = stopped_by_time || attempts.stopped_by_time;
+      if (attempts.path.empty()) {
+        if (route > 0) continue;
+        std::string why = "no route for the sphere S (diameter " + mm(2.0 * radius) + " mm) from p_I to p_G";
+        if (std::isfinite(reach)) why += " within the hand's reach (" + mm(reach) + " mm)";
+        if (attempts.narrowest_passage_mm > 0.0) {
+          why += "; the narrowest passage on the best route found is about " + mm(attempts.narrowest_passage_mm) +
+                 " mm wide, the sphere needs " + mm(2.0 * radius) + " mm";
+        }
+        why += " (" + attempts.summary + (attempts.stopped_by_time ? ", stopped by the time limit" : "") + ")";
+        return failure(PathStatus::kNoPath, why);
+      }
+      if (route == 0) first_summary = attempts.summary;
+      search.attempt = kSimplifierAttempt + static_cast<std::uint64_t>(route) * kAttemptsPerRoute;
+      Polyline path = simplifyWithOmpl(probe, attempts.path, search, options_.simplify_rounds, false, deadline);
+      if (!checkPath(probe, path, resolution).free) path = attempts.path;
+      const double length = pathLength(path);
+      ++found;
+      longest = std::max(longest, length);
+      if (length < best_length) {
+        best_length = length;
+        feasible = std::move(path);
+      }
+      if (best_length <= kGoodEnoughRatio * direct || deadline.passed()) break;
     }
-    feasible = attempts.path;
-    note = attempts.summary;
+    note = first_summary + "; shortest of " + std::to_string(found) + " route(s) in " + std::to_string(tried) +
+           " searches: " + mm(best_length) + " mm (longest " + mm(longest) + " mm, straight distance " + mm(direct) +
+           " mm)";
   }
-
-  // OMPL's simplifier shortens it (by length).
-  search.attempt = kSimplifierAttempt;
-  const Polyline shortened = simplifyWithOmpl(probe, feasible, search, options_.simplify_rounds, false, deadline);
-  if (checkPath(probe, shortened, resolution).free) feasible = shortened;
 
   // An optimizing planner then searches for a better path at the true radius,
   // drawing a share of its samples around the feasible one: alone, RRT*, BIT*
   // and PRM* rarely find a narrow passage within seconds.
-  if (optimizing && !search_deadline.passed()) {
+  if (optimizing && !deadline.passed()) {
     SearchSettings optimize = search;
     optimize.algorithm = options_.algorithm;
     optimize.first_solution_iterations = kOptimizerFirstSolutionIterations;
@@ -259,7 +341,7 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
     optimize.hint = std::make_shared<PathHint>(feasible, probe);
     optimize.hint_fraction = kHintFraction;
     optimize.attempt = kOptimizerAttempt;
-    const SearchOutcome outcome = searchWithOmpl(probe, start, goal, optimize, search_deadline);
+    const SearchOutcome outcome = searchWithOmpl(probe, start, goal, optimize, deadline);
     if (outcome.solved && checkPath(probe, outcome.path, resolution).free) {
       // Shortcuts judged by the objective keep what the optimizer gained.
       const Polyline simplified =
@@ -270,7 +352,7 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
       note += "; " + options_.algorithm + " found no path of its own (" + std::to_string(outcome.iterations) +
               " iterations)";
     }
-    if (outcome.stopped_by_time) note += ", stopped by the time limit: runs may differ";
+    stopped_by_time = stopped_by_time || outcome.stopped_by_time;
   }
 
   // Clearance.
@@ -288,6 +370,9 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
     } else if (checkPath(probe, smoothed, resolution).free) {
       best = smoothed;
     }
+  }
+  if (stopped_by_time || deadline.passed()) {
+    note += "; stopped by the time limit (" + mm(time_limit) + " s): another run may differ";
   }
   return finish(best);
 }

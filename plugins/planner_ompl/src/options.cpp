@@ -15,6 +15,9 @@ OmplPlannerOptions parseOptions(const PluginOptions& options) {
   OmplPlannerOptions o;
   o.algorithm = options.getChoice("algorithm", o.algorithm, algorithmNames());
   o.time_limit_s = options.getInRange("time_limit", o.time_limit_s, 0.0, 3600.0);
+  o.routes = options.getInRange("routes", o.routes, 1, 1000);
+  o.max_rounds = options.getInRange("max_rounds", o.max_rounds, 1, 20);
+  o.route_rounds = options.getInRange("route_rounds", o.route_rounds, 1, 20);
   o.max_iterations = options.getInRange("max_iterations", o.max_iterations, 0, 100000000);
   o.range_mm = options.getInRange("range", o.range_mm, 0.0, 1e6);
   o.check_resolution_mm = options.getInRange("check_resolution", o.check_resolution_mm, 0.01, 1.0);
@@ -23,7 +26,7 @@ OmplPlannerOptions parseOptions(const PluginOptions& options) {
   o.smooth_iterations = options.getInRange("smooth_iterations", o.smooth_iterations, 0, 10000);
   o.smooth_spacing_mm = options.getInRange("smooth_spacing", o.smooth_spacing_mm, 0.5, 100.0);
   o.clearance_weight = options.getInRange("clearance_weight", o.clearance_weight, 0.0, 1e6);
-  options.rejectUnknown({"algorithm", "time_limit", "max_iterations", "range", "check_resolution", "medial_fraction",
+  options.rejectUnknown({"algorithm", "time_limit", "routes", "max_rounds", "route_rounds", "max_iterations", "range", "check_resolution", "medial_fraction",
                          "simplify", "smooth_iterations", "smooth_spacing", "clearance_weight"});
   return o;
 }

@@ -19,8 +19,19 @@ struct OmplPlannerOptions {
   // then gives it clearance. RRTstar, BITstar and PRMstar optimise the clearance
   // objective until max_iterations (or the time limit).
   std::string algorithm = "RRTConnect";
-  // Wall-clock budget of the whole plan(), seconds; 0 takes PathRequest::time_limit_s.
+  // Wall-clock guard on the whole plan(), seconds; 0 takes PathRequest::time_limit_s.
+  // The search is bounded by iteration budgets (routes, max_rounds, max_iterations),
+  // so that a seed gives one path however loaded the machine; this limit only
+  // stops a runaway search, and the path's message then says so.
   double time_limit_s = 0.0;
+  // Independent RRTConnect routes, each shortened by OMPL's simplifier; the
+  // shortest is kept (a route within 5 % of the straight distance ends the search).
+  int routes = 8;
+  // Rounds of the first route's attempts (sphere radius 100 %, 25 %, 10 %), the
+  // iteration budgets doubling each round from 1000, 2000, 4000; the other
+  // routes get route_rounds.
+  int max_rounds = 7;
+  int route_rounds = 2;
   // Optimizing planners stop after this many iterations (RRTstar: samples, BITstar:
   // queue expansions, PRMstar: roadmap milestones), which keeps them repeatable;
   // 0 picks a default per algorithm. The time limit still applies.

@@ -18,7 +18,7 @@ PathReport checkPath(SphereProbe& probe, const Polyline& path, double spacing_mm
     return report;
   }
   for (const auto& p : path) {
-    if (!probe.bounds().contains(p)) {
+    if (!probe.inside(p)) {
       report.free = false;
       report.bad_segment = 0;
       return report;
@@ -49,7 +49,7 @@ PathReport checkPath(SphereProbe& probe, const Polyline& path, double spacing_mm
 
 bool segmentKeepsClearance(SphereProbe& probe, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                            double required_mm, double spacing_mm) {
-  if (!probe.bounds().contains(a_W) || !probe.bounds().contains(b_W)) return false;  // the box is convex
+  if (!probe.inside(a_W) || !probe.inside(b_W)) return false;  // the region is convex
   const double length = (b_W - a_W).norm();
   const Eigen::Vector3d direction = length > 0.0 ? Eigen::Vector3d((b_W - a_W) / length) : Eigen::Vector3d::Zero();
   const double floor_mm = std::max(required_mm - probe.marginMm(), probe.marginMm());
@@ -66,7 +66,7 @@ bool segmentKeepsClearance(SphereProbe& probe, const Eigen::Vector3d& a_W, const
 bool motionFree(SphereProbe& probe, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, double spacing_mm,
                 bool b_is_end_point, double* last_valid_t) {
   if (last_valid_t != nullptr) *last_valid_t = 0.0;
-  if (!probe.bounds().contains(b_W)) return false;  // a is inside and the box is convex
+  if (!probe.inside(b_W)) return false;  // a is inside and the region is convex
   const double length = (b_W - a_W).norm();
   if (length == 0.0) return true;
   const Eigen::Vector3d direction = (b_W - a_W) / length;

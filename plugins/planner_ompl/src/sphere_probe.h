@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 
 #include "narrowgap/collision_world.h"
 #include "narrowgap/geometry.h"
@@ -17,19 +18,36 @@ namespace narrowgap::ompl_planner {
 // stays at least r from its centre).
 double checkMargin(double radius_mm, double spacing_mm);
 
+// Where the sphere's centre may go: the request's box, cut down to the ball of
+// the hand's reach when the request gives one. Both are convex, and so is
+// their intersection: a segment whose two ends are inside lies inside.
+struct Region {
+  Aabb box;
+  Eigen::Vector3d reach_center_W = Eigen::Vector3d::Zero();
+  double reach_radius_mm = std::numeric_limits<double>::infinity();
+
+  bool contains(const Eigen::Vector3d& p_W) const {
+    return box.contains(p_W) && (p_W - reach_center_W).squaredNorm() <= reach_radius_mm * reach_radius_mm;
+  }
+  // How far p_W lies beyond the reach ball, mm (<= 0 inside it).
+  double beyondReachMm(const Eigen::Vector3d& p_W) const { return (p_W - reach_center_W).norm() - reach_radius_mm; }
+};
+
 class SphereProbe {
  public:
-  SphereProbe(CollisionWorld& world, double radius_mm, double margin_mm, const Aabb& bounds)
-      : world_(world), radius_mm_(radius_mm), margin_mm_(margin_mm), bounds_(bounds) {}
+  SphereProbe(CollisionWorld& world, double radius_mm, double margin_mm, const Region& region)
+      : world_(world), radius_mm_(radius_mm), margin_mm_(margin_mm), region_(region) {}
 
   // Signed clearance of the sphere at p_W, mm.
   double clearance(const Eigen::Vector3d& p_W) {
     ++distance_queries_;
     return world_.sphereDistance(p_W, radius_mm_);
   }
-  // Inside the bounds and free with the safety margin.
+  // Inside the region.
+  bool inside(const Eigen::Vector3d& p_W) const { return region_.contains(p_W); }
+  // Inside the region and free with the safety margin.
   bool valid(const Eigen::Vector3d& p_W) {
-    if (!bounds_.contains(p_W)) return false;
+    if (!region_.contains(p_W)) return false;
     ++free_queries_;
     return world_.sphereFree(p_W, radius_mm_ + margin_mm_);
   }
@@ -38,7 +56,10 @@ class SphereProbe {
 
   double radiusMm() const { return radius_mm_; }
   double marginMm() const { return margin_mm_; }
-  const Aabb& bounds() const { return bounds_; }
+  // The region's box (the OMPL state space's bounds) and the region itself.
+  const Aabb& bounds() const { return region_.box; }
+  const Region& region() const { return region_; }
+  CollisionWorld& world() { return world_; }
   std::uint64_t distanceQueries() const { return distance_queries_; }
   std::uint64_t freeQueries() const { return free_queries_; }
 
@@ -46,7 +67,7 @@ class SphereProbe {
   CollisionWorld& world_;
   double radius_mm_;
   double margin_mm_;
-  Aabb bounds_;
+  Region region_;
   std::uint64_t distance_queries_ = 0;
   std::uint64_t free_queries_ = 0;
 };

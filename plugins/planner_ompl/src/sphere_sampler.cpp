@@ -79,7 +79,7 @@ void SphereStateSampler::sampleHint(Eigen::Vector3d& p_W) {
   const double sigma = 0.5 * std::max(clearance, kMinHintSigmaMm);
   Eigen::Vector3d q = on_path;
   for (int i = 0; i < 3; ++i) q[i] += rng_.gaussian(0.0, sigma);
-  p_W = bias_.probe->bounds().contains(q) ? q : on_path;
+  p_W = bias_.probe->inside(q) ? q : on_path;
 }
 
 bool SphereStateSampler::retract(Eigen::Vector3d& p_W) {
@@ -92,7 +92,7 @@ bool SphereStateSampler::retract(Eigen::Vector3d& p_W) {
   enum class Walk { kClimbing, kStopped, kLeft };
   const auto walk = [&](double s) {
     const Eigen::Vector3d q = p_W + s * u;
-    if (!probe.bounds().contains(q)) return Walk::kLeft;
+    if (!probe.inside(q)) return Walk::kLeft;
     return probe.clearance(q) >= d0 + kClimbSlope * s ? Walk::kClimbing : Walk::kStopped;
   };
   // Exponential search for a distance where the climb stops, then bisection.

@@ -1,14 +1,19 @@
 // The insertion planner: section 4 of the paper (Figs. 4 to 6), for one hand.
 //
 // Given the discretised sphere path p_1..p_N (p_1 = p_I, p_N = p_G), for each
-// wrist rotation angle theta it traces the path with collision avoidance on
-// until the first waypoint p_T from which p_N is visible (Fig. 4, lines 2-15),
-// samples shifted insertion segments p_TS -> p_NS tested with line segments
-// (Fig. 6), inserts the hand along each with collision avoidance off, and
-// scores it by negDistSum, the sum of the negative signed distances (Fig. 4,
-// lines 16-35). The best motions are trimmed at their first configuration in
-// collision and improved with collision avoidance on (section 4.2, last
-// paragraph).
+// roll angle theta of the hand about the insertion direction it chooses p_T,
+// the waypoint nearest the opening from which p_N is visible and the hand,
+// aligned with p_T -> p_N and rolled by theta, is still clear of everything;
+// traces the path to p_T with collision avoidance on, turning the hand into
+// that orientation over the last stretch (Fig. 4, lines 2-15); samples
+// shifted insertion segments p_TS -> p_NS tested with the fingers' line
+// segments (Fig. 6) and then with the whole hand's shapes swept along them;
+// inserts the hand along each with obstacle avoidance off (self-collision
+// avoidance stays on), and scores it by negDistSum, the sum of the negative
+// signed distances (Fig. 4, lines 16-35). The best motions are trimmed at
+// their first configuration in collision with an obstacle or with the body
+// itself, and improved with collision avoidance on (section 4.2, last
+// paragraph). docs/planner.md says where this reads the paper one way.
 //
 // Beyond the paper: the angles are searched in parallel (each angle has its
 // own random stream derived from the seed, so the result is the same for any
@@ -17,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,16 +33,54 @@
 
 namespace narrowgap {
 
-// What happened at one wrist angle (the `angles` table of result.json).
+// The planner's fixed choices, each documented, with the study's parameters
+// beside them in InsertionInputs. Lengths mm, angles degrees.
+struct InsertionOptions {
+  int sweep_steps = 10;             // steps mapping a finger's line onto its shifted line (Fig. 6, line 12)
+  double dense_step_mm = 1.0;       // no body shape moves more than this between checked states
+  // The drag toward p_N (section 4.2, last paragraph).
+  double drag_step_mm = 4.0;
+  double drag_min_step_mm = 0.5;
+  double drag_max_step_mm = 8.0;
+  int drag_max_steps = 80;
+  // Path length before p_T over which the hand turns from the traced
+  // orientation into the insertion orientation.
+  double approach_length_mm = 200.0;
+  // Clearance the aligned hand needs at p_T: it starts the insertion outside the opening.
+  double hand_standoff_mm = 5.0;
+  // Smallest step of the hand's swept test (conservative advancement).
+  double sweep_min_step_mm = 0.5;
+  // An IK solve whose targets are met this closely counts as reached.
+  double reached_tolerance_mm = 1.0;
+  double reached_tolerance_deg = 1.0;
+  // Without task.gap, how far past p_T toward p_G the fingertip must end.
+  double depth_without_gap_mm = 20.0;
+  // How many of the best angles are trimmed and improved: max(top_n, this).
+  int min_improved = 3;
+  // Self-collision counts from this signed distance down, mm: adjacent
+  // shapes of the flat hand touch by construction and are not self pairs, so
+  // 0 is right for the shipped manikins.
+  double self_contact_mm = 0.0;
+};
+
+// What happened at one roll angle (the `angles` table of result.json).
 struct AngleReport {
   double theta_deg = 0.0;
   bool visible = false;       // some waypoint p_T sees p_N
   int p_T_index = -1;         // index of p_T among the waypoints
-  int valid_samples = 0;      // samples that passed the line-segment test (<= n1)
-  int attempts = 0;           // samples drawn (<= n1 * n2 per p_T tried)
-  int blocked_p_T = 0;        // p_T tried at which the fingers' own lines to p_N hit an obstacle
+  int valid_samples = 0;      // samples that passed the line and hand tests (<= n1)
+  int attempts = 0;           // samples drawn (<= n1 * n2)
+  int blocked_p_T = 0;        // 1 when the fingers' own lines p_T + v -> p_N + v hit an obstacle
+  int line_valid = 0;         // samples that passed the fingers' line test
+  int hand_rejected = 0;      // of those, samples the whole hand's swept test refused
+  int ik_failures = 0;        // IK solves at this angle that did not reach their targets
   std::optional<double> neg_dist_sum;  // of the best sample at this angle, mm
   std::string note;           // why nothing was evaluated, if so
+  // Where the hand met the opening: the obstacle the aligned hand touched
+  // first in the swept test, and how far the fingertip had gone past p_T, mm.
+  std::string blocking_obstacle;
+  std::string blocking_shape;  // "palm", "fingers", "thumb"
+  double blocked_depth_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
 // A motion from the initial configuration to a goal configuration.
@@ -48,11 +92,18 @@ struct Motion {
   Eigen::Vector3d p_NS = Eigen::Vector3d::Zero();
   double neg_dist_sum = 0.0;      // of the untrimmed insertion, mm
   bool collision_free = false;    // at every configuration and between consecutive ones
+  bool self_collision_free = false;  // no self pair touches, at every configuration and between
   bool inside_gap = false;        // final fingertip in task.gap (or 20 mm past p_T when no gap)
   double insertion_depth_mm = 0.0;
   double min_signed_distance_mm = 0.0;
+  double min_self_distance_mm = 0.0;
   double goal_clearance_mm = 0.0;
-  bool success() const { return collision_free && inside_gap; }
+  // Where the untrimmed insertion first touched: obstacle name, hand part, depth past p_T.
+  std::string first_contact_obstacle;
+  std::string first_contact_shape;
+  double first_contact_depth_mm = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d first_contact_point_W = Eigen::Vector3d::Zero();  // on the obstacle
+  bool success() const { return collision_free && self_collision_free && inside_gap; }
 };
 
 struct StageTimes {
@@ -65,8 +116,10 @@ struct StageTimes {
 
 struct Counters {
   long ik_solves = 0;
+  long ik_failures = 0;       // solves that did not reach their targets (never used as reached)
   long distance_queries = 0;  // whole-manikin signed distances
   long segment_tests = 0;
+  long hand_sweeps = 0;       // whole-hand swept tests of samples
 };
 
 struct HandPlan {
@@ -87,7 +140,19 @@ struct InsertionInputs {
   std::vector<Eigen::Vector3d> waypoints;   // p_1..p_N
   // Called after each angle with (angles done, angles in all); from worker threads, serialised.
   std::function<void(int, int)> progress;
+  InsertionOptions options;
 };
+
+// The hand's orientation for an insertion along `direction_W` rolled by
+// theta: its distal axis (wrist to middle fingertip) along the direction, its
+// palm normal turned by theta about it from the reference, the manikin's
+// medial side (the palm facing the body's midline, as the wrist rotation joint
+// at 0); positive theta supinates (palm up for a forward reach). The distal
+// and palmar axes are given in the end-effector frame. Where the direction is
+// within 6 degrees of the medial axis, the reference is the world's up.
+Eigen::Matrix3d insertionOrientation(const Eigen::Vector3d& direction_W, double theta_rad, Side side,
+                                     const Eigen::Vector3d& medial_W, const Eigen::Vector3d& distal_EF,
+                                     const Eigen::Vector3d& palmar_EF);
 
 HandPlan planInsertion(const InsertionInputs& inputs);
 

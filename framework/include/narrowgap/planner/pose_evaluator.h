@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <span>
 
 #include "narrowgap/collision_world.h"
 #include "narrowgap/manikin/kinematics.h"
@@ -28,6 +29,18 @@ class PoseEvaluator {
   ShapeDistance signedDistance(const Eigen::VectorXd& q,
                                double max_distance_mm = std::numeric_limits<double>::infinity());
 
+  // Least signed distance between two body shapes of a self-collision pair
+  // (BodyGeometry::self_pairs) at q, mm; `pair` receives the two shapes'
+  // indices (shape, obstacle of the ShapeDistance) when given.
+  double selfDistance(const Eigen::VectorXd& q, double max_distance_mm = std::numeric_limits<double>::infinity(),
+                      ShapeDistance* pair = nullptr);
+
+  // Least signed distance of the listed body shapes placed at the poses X_WS
+  // (one per body shape; the others are ignored), mm: a rigid hand, say, away
+  // from any configuration.
+  ShapeDistance shapesDistance(std::span<const Eigen::Isometry3d> X_WS, std::span<const int> shapes,
+                               double max_distance_mm = std::numeric_limits<double>::infinity());
+
   // The least signed distance over the states strictly between qa and qb,
   // interpolated linearly in joint space in `substeps` equal steps (substeps
   // - 1 interior states; none when substeps < 2).
@@ -50,6 +63,7 @@ class PoseEvaluator {
   CollisionWorld* world_;
   KinematicsData data_;
   long distance_queries_ = 0;
+  std::vector<ShapeDistance> self_scratch_;
 };
 
 }  // namespace narrowgap

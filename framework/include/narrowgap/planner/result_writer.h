@@ -14,6 +14,7 @@
 
 #include "narrowgap/path_planner.h"
 #include "narrowgap/planner/insertion_planner.h"
+#include "narrowgap/planner/reach.h"
 #include "narrowgap/planner/study_setup.h"
 
 namespace narrowgap {
@@ -27,6 +28,7 @@ struct RunRecord {
   std::map<Side, PathResult> sphere_paths;
   std::map<Side, std::vector<Eigen::Vector3d>> waypoints;
   std::map<Side, Eigen::VectorXd> q_I;
+  std::map<Side, ReachBall> reach;
   std::map<std::string, double> timing_s;  // stage -> seconds, with "total"
 };
 
