@@ -58,6 +58,30 @@ void buildCorridor(Scene& s) {
   s.goal = {0, 180, 0};
 }
 
+// A finite panel 600 mm square and 20 mm thick with a 40 mm square hole in
+// its middle, in bounds that leave room to go around it. The straight segment
+// from start to goal hits the panel 10 mm below the hole: the shortest route
+// bends over the hole's lower edge (about 316 mm); round the panel's edge it
+// is about 625 mm.
+void buildPanelWithHole(Scene& s) {
+  s.bounds = box({-300, -500, -500}, {300, 500, 500});
+  const double t = 10.0, h = 20.0, half = 300.0;
+  s.world.addBox({-t, -half, h}, {t, half, half}, "panel_top");
+  s.world.addBox({-t, -half, -half}, {t, half, -h}, "panel_bottom");
+  s.world.addBox({-t, h, -h}, {t, half, h}, "panel_left");
+  s.world.addBox({-t, -half, -h}, {t, -h, h}, "panel_right");
+  s.start = {-200, 0, -90};
+  s.goal = {100, 0, 0};
+}
+
+// The shortest route of the panel case: through the point where the sphere
+// touches the hole's lower edge at the panel's faces (a lower bound is the
+// path over the two edge points; the sphere's centre passes 5 mm above them).
+double panelShortestMm(const Scene& s) {
+  const Eigen::Vector3d front(-10, 0, -20 + kRadiusMm), back(10, 0, -20 + kRadiusMm);
+  return (front - s.start).norm() + (back - front).norm() + (s.goal - back).norm();
+}
+
 void buildOpen(Scene& s) {
   s.bounds = box({-200, -200, -200}, {200, 200, 200});
   s.world.addBox({-10, 140, -10}, {10, 160, 10}, "far_box");
@@ -275,6 +299,42 @@ TEST_P(PlannerConformanceTest, KeepsPreferredClearanceInCorridor) {
   expectValidSolution(result, scene);
   EXPECT_GE(result.min_clearance_mm, GetParam().corridor_min_clearance_mm);
   EXPECT_GE(expectFreeDensely(scene.world, result.waypoints_W), GetParam().corridor_min_clearance_mm - 0.1);
+}
+
+TEST_P(PlannerConformanceTest, GoesThroughTheHoleNotAroundThePanel) {
+  // A route round the panel is valid and wrong: the hand cannot follow it.
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    Scene scene;
+    buildPanelWithHole(scene);
+    auto planner = makePlanner(scene.world, scene.bounds);
+    ASSERT_TRUE(planner);
+    const PathResult result = planNoThrow(*planner, request(scene, GetParam().time_limit_s, seed), scene.world);
+    expectValidSolution(result, scene);
+    EXPECT_LE(result.length_mm, GetParam().detour_ratio * panelShortestMm(scene))
+        << "shortest route about " << panelShortestMm(scene) << " mm; " << result.message;
+  }
+}
+
+TEST_P(PlannerConformanceTest, StaysInsideTheReachBall) {
+  Scene scene;
+  buildPanelWithHole(scene);
+  auto planner = makePlanner(scene.world, scene.bounds);
+  ASSERT_TRUE(planner);
+  PathRequest r = request(scene, GetParam().time_limit_s, 1);
+  // A ball round the start that holds the goal and the hole, not the way round the panel.
+  r.reach_center_W = scene.start + Eigen::Vector3d(60, 0, 60);
+  r.reach_radius_mm = (scene.goal - r.reach_center_W).norm() + 20.0;
+  const PathResult result = planNoThrow(*planner, r, scene.world);
+  expectValidSolution(result, scene);
+  for (const auto& p : result.waypoints_W) {
+    EXPECT_LE((p - r.reach_center_W).norm(), r.reach_radius_mm + 1e-9) << describe(p) << " leaves the reach ball";
+  }
+  // A goal beyond the ball is refused, and the message says so.
+  r.reach_radius_mm = (scene.goal - r.reach_center_W).norm() - 10.0;
+  const PathResult beyond = planNoThrow(*planner, r, scene.world);
+  EXPECT_EQ(beyond.status, PathStatus::kInvalidGoal) << pathStatusName(beyond.status);
+  EXPECT_FALSE(beyond.message.empty());
 }
 
 TEST_P(PlannerConformanceTest, OpenSpaceGivesStraightPath) {

@@ -30,6 +30,8 @@ std::string mm(double v) { return std::to_string(v) + " mm"; }
 std::string invalidReason(const PathRequest& request, const Eigen::Vector3d& p_W, double clearance) {
   if (!std::isfinite(p_W.x()) || !std::isfinite(p_W.y()) || !std::isfinite(p_W.z())) return "is not finite";
   if (!request.bounds.contains(p_W)) return "lies outside the planning bounds";
+  const double beyond = (p_W - request.reach_center_W).norm() - request.reach_radius_mm;
+  if (beyond > 0.0) return "lies " + mm(beyond) + " beyond the hand's reach";
   if (!(clearance > 0.0)) return "makes the sphere touch an obstacle (clearance " + mm(clearance) + ")";
   return {};
 }
@@ -83,8 +85,13 @@ PathResult GridPlanner::plan(const PathRequest& request, narrowgap::CollisionWor
   const auto t0 = Clock::now();
   const double time_limit_s = options_.time_limit_s > 0.0 ? options_.time_limit_s : request.time_limit_s;
   const double radius = request.sphere_radius_mm;
-  const ClearanceFn clearance = [&world, radius](const Eigen::Vector3d& p_W) {
-    return world.sphereDistance(p_W, radius);
+  // The reach ball enters as one more obstacle, its outside: the clearance is
+  // the least of the sphere's and the depth inside the ball, still 1-Lipschitz,
+  // so the lattice's and the shortcuts' conservative checks keep the path in it.
+  const Eigen::Vector3d reach_center = request.reach_center_W;
+  const double reach = request.reach_radius_mm;
+  const ClearanceFn clearance = [&world, radius, reach_center, reach](const Eigen::Vector3d& p_W) {
+    return std::min(world.sphereDistance(p_W, radius), reach - (p_W - reach_center).norm());
   };
   PathResult result;
   const auto finish = [&](PathStatus status, std::string message) {

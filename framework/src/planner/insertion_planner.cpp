@@ -40,6 +40,10 @@ Eigen::Matrix3d insertionOrientation(const Eigen::Vector3d& direction_W, double 
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+// How much of the sphere path before p_G a reason searches for the opening, mm.
+constexpr double kOpeningSearchMm = 300.0;
+// How far ahead the hand's swept test looks in one distance query, mm.
+constexpr double kSweepLookaheadMm = 25.0;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) {
@@ -101,6 +105,14 @@ std::uint64_t angleSeed(std::uint64_t seed, Side side, int angle_index) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
+
+// The trace every roll angle shares: q at p_1, p_2, ... until IK could not
+// follow (failure says where).
+struct SharedTrace {
+  std::vector<Eigen::VectorXd> q;
+  std::string failure;
+  Counters counters;
+};
 
 // The flat hand as a rigid body in its end-effector frame EF (the middle
 // fingertip), read at q_I: its shapes' poses, its distal and palmar axes and
@@ -196,6 +208,7 @@ class AngleSearch {
   // Uses `ik` for the angle; a fresh clone per angle keeps solver state from
   // leaking between angles (determinism across thread counts).
   void setIk(IkSolver& ik) { ik_ = &ik; }
+  void setSharedTrace(const SharedTrace& shared) { shared_ = &shared; }
 
   Eigen::Matrix3d alignedOrientation(const Eigen::Vector3d& direction_W, double theta_rad) const {
     return insertionOrientation(direction_W, theta_rad, in_.side, medial_W_, rigid_.distal_EF, rigid_.palmar_EF);
@@ -287,43 +300,67 @@ class AngleSearch {
     return std::nullopt;
   }
 
-  // Fig. 4, lines 3-12 with collision avoidance on: the fingertip follows
-  // p_1..p_T with the wrist rotation held at theta (clamped to its limits),
-  // and over the last approach_length_mm the hand turns, in equal steps, into
-  // the insertion orientation, the wrist rotation free. Returns q_T, or
+  // The part of Fig. 4, lines 3-12 that every roll angle shares: the
+  // fingertip follows p_1..p_{N-1} with collision avoidance on and the wrist
+  // rotation held at its neutral value (clamped to the limits), until IK
+  // cannot follow. The roll matters only at the opening; each angle turns the
+  // hand over its own approach (traceTo).
+  void traceShared(SharedTrace& shared) {
+    const auto& p = in_.waypoints;
+    const Link& wrist = model_.links[hand_.wrist_rotation];
+    const double neutral = std::clamp(0.0, wrist.lower, wrist.upper);
+    Eigen::VectorXd q = in_.q_I;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+      const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], neutral, true, nullptr);
+      if (!reached()) {
+        shared.failure = "IK could not follow the sphere path at waypoint " + std::to_string(i) + " (" +
+                         ikStatusName(last_ik_.status) + ", " + mmText(last_ik_.position_error_mm) + " mm off)";
+        break;
+      }
+      q = q_next;
+      shared.q.push_back(q);
+    }
+    shared.counters = counters_;
+    counters_ = {};
+  }
+
+  // Fig. 4, lines 3-12 for one roll angle, with collision avoidance on: the
+  // shared trace up to where the approach begins, approach_length_mm of path
+  // before p_T, then the approach, over which the hand turns in equal steps
+  // into the insertion orientation, the wrist rotation free. Returns q_T, or
   // nothing (note set) when IK could not follow.
   std::optional<Eigen::VectorXd> traceTo(std::size_t k_T, double theta_rad, std::vector<Eigen::VectorXd>& trace,
                                          AngleReport& report) {
     const auto& p = in_.waypoints;
+    const SharedTrace& shared = *shared_;
     const Eigen::Matrix3d R_T = alignedOrientation(p.back() - p[k_T], theta_rad);
-    // The approach starts where the path is approach_length_mm from p_T.
-    std::size_t k_A = k_T;
+    // The approach (k_A, k_T]: from the waypoint approach_length_mm before
+    // p_T, and at least p_T itself.
+    long k_A = static_cast<long>(k_T);
     for (double along = 0.0; k_A > 0 && along < opt_.approach_length_mm; --k_A) along += (p[k_A] - p[k_A - 1]).norm();
-    const Link& wrist = model_.links[hand_.wrist_rotation];
-    const double held = std::clamp(theta_rad, wrist.lower, wrist.upper);
-    Eigen::VectorXd q = in_.q_I;
-    trace.push_back(q);
-    Eigen::Quaterniond R_A = Eigen::Quaterniond::Identity();
-    for (std::size_t i = 0; i <= k_T; ++i) {
-      const Eigen::Matrix3d* R = nullptr;
-      Eigen::Matrix3d R_step;
-      if (i > k_A) {
-        const double s = static_cast<double>(i - k_A) / static_cast<double>(k_T - k_A);
-        R_step = R_A.slerp(s, Eigen::Quaterniond(R_T)).toRotationMatrix();
-        R = &R_step;
-      }
-      const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], held, true, R);
+    k_A = std::min(k_A, static_cast<long>(k_T) - 1);
+    if (k_A >= static_cast<long>(shared.q.size())) {
+      ++report.ik_failures;
+      report.note = shared.failure;
+      return std::nullopt;
+    }
+    trace.push_back(in_.q_I);
+    for (long i = 0; i <= k_A; ++i) trace.push_back(shared.q[i]);
+    Eigen::VectorXd q = trace.back();
+    const Eigen::Quaterniond R_A(evaluator_.framePose(q, hand_.end_effector).linear());
+    for (long i = k_A + 1; i <= static_cast<long>(k_T); ++i) {
+      const double s = static_cast<double>(i - k_A) / static_cast<double>(static_cast<long>(k_T) - k_A);
+      const Eigen::Matrix3d R = R_A.slerp(s, Eigen::Quaterniond(R_T)).toRotationMatrix();
+      const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], theta_rad, true, &R);
       if (!reached()) {
         ++report.ik_failures;
-        report.note = "IK could not " + std::string(R ? "turn the hand toward the opening" : "follow the sphere path") +
-                      " at waypoint " + std::to_string(i) + " (" + ikStatusName(last_ik_.status) + ", " +
-                      mmText(last_ik_.position_error_mm) + " mm, " +
+        report.note = "IK could not turn the hand toward the opening at waypoint " + std::to_string(i) + " (" +
+                      ikStatusName(last_ik_.status) + ", " + mmText(last_ik_.position_error_mm) + " mm, " +
                       mmText(last_ik_.orientation_error_rad / kDegToRad) + " deg off)";
         return std::nullopt;
       }
       q = q_next;
       trace.push_back(q);
-      if (i == k_A) R_A = Eigen::Quaterniond(evaluator_.framePose(q, hand_.end_effector).linear());
     }
     return q;
   }
@@ -402,7 +439,8 @@ class AngleSearch {
     for (double s = 0.0;;) {
       X_WEF.translation() = p_TS + s * u;
       int part = -1;
-      const ShapeDistance d = handDistance(X_WEF, std::max(2.0 * opt_.sweep_min_step_mm, 0.0), &part);
+      // Bounded: a hand farther than the bound from everything may move the bound.
+      const ShapeDistance d = handDistance(X_WEF, kSweepLookaheadMm, &part);
       if (d.distance_mm <= 0.0) {
         const double depth = (X_WEF.translation() - p_T).dot(toward_goal);
         if (std::isnan(report.blocked_depth_mm) || depth > report.blocked_depth_mm) {
@@ -413,7 +451,7 @@ class AngleSearch {
         return false;
       }
       if (arrived(X_WEF.translation()) || s >= length) return true;
-      s = std::min(length, s + std::max(d.distance_mm, opt_.sweep_min_step_mm));
+      s = std::min(length, s + std::clamp(d.distance_mm, opt_.sweep_min_step_mm, kSweepLookaheadMm));
     }
   }
 
@@ -540,9 +578,12 @@ class AngleSearch {
       if (k > 0) add(evaluator_.interpolatedDistance(q_prev, q, 2, std::max(least, 0.0)));
       add(evaluator_.signedDistance(q, std::max(least, 0.0)).distance_mm);
       configs.push_back(q);
-      // Bound: the sum only falls; a sample already worse than the best at
-      // this angle cannot replace it.
-      if (best.found() && neg_dist_sum < best.neg_dist_sum) return;
+      // Bound: the sum and the least distance only fall; a sample already
+      // worse than the best at this angle cannot replace it.
+      if (best.found() && (neg_dist_sum < best.neg_dist_sum ||
+                           (neg_dist_sum == best.neg_dist_sum && least < best.min_distance_mm))) {
+        return;
+      }
     }
     if (configs.empty()) return;
     AngleCandidate candidate;
@@ -569,6 +610,7 @@ class AngleSearch {
   std::vector<Eigen::Isometry3d> body_poses_;  // scratch for the rigid hand's queries
   Eigen::Vector3d medial_W_ = Eigen::Vector3d::UnitY();
   IkSolver* ik_ = nullptr;
+  const SharedTrace* shared_ = nullptr;
   IkResult last_ik_;
   Counters counters_;
 };
@@ -692,19 +734,32 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
 
   Eigen::VectorXd q = m.configurations.back();
   Eigen::Vector3d tip = eval.framePosition(q, hand.end_effector);
+  const Eigen::Matrix3d R_hold = eval.framePose(q, hand.end_effector).linear();
   double step = opt.drag_step_mm;
   for (int k = 0; k < opt.drag_max_steps && step >= opt.drag_min_step_mm; ++k) {
     const Eigen::Vector3d remaining = p_N - tip;
     if (remaining.norm() < opt.drag_min_step_mm) break;
     const Eigen::Vector3d target = tip + std::min(step, remaining.norm()) * remaining.normalized();
-    // The wrist rotation stays where the insertion left it.
-    const Eigen::VectorXd q_new = search.predictManikinConfig(q, target, q[hand.wrist_rotation], true, nullptr);
-    const Eigen::Vector3d tip_new = eval.framePosition(q_new, hand.end_effector);
-    // Progress is toward p_N itself, not only along the insertion: a shifted
-    // sample (p_NS) may end beside p_N, and the drag must be able to bring the
-    // fingertip back sideways. An unreached solve is never kept.
-    const bool closer = search.reached() && (p_N - tip_new).norm() < remaining.norm() - 0.1;
-    if (!closer || !stepFree(q, q_new, nullptr)) {
+    // The hand first keeps the orientation the insertion gave it (inside the
+    // opening it translates, as it went in); where that cannot go on, it may
+    // turn, the wrist rotation held. Progress is toward p_N itself, not only
+    // along the insertion: a shifted sample (p_NS) may end beside p_N, and the
+    // drag must be able to bring the fingertip back sideways. An unreached
+    // solve is never kept.
+    Eigen::VectorXd q_new;
+    Eigen::Vector3d tip_new;
+    bool moved = false;
+    for (const bool turn : {false, true}) {
+      q_new = turn ? search.predictManikinConfig(q, target, q[hand.wrist_rotation], true, nullptr)
+                   : search.predictManikinConfig(q, target, c.theta_rad, true, &R_hold);
+      tip_new = eval.framePosition(q_new, hand.end_effector);
+      const bool closer = search.reached() && (p_N - tip_new).norm() < remaining.norm() - 0.1;
+      if (closer && stepFree(q, q_new, nullptr)) {
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) {
       step *= 0.5;
       continue;
     }
@@ -716,7 +771,7 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   // (1) the clearance: settle at the reached fingertip position with the
   // repulsive potential on, kept when it adds clearance.
   double goal_clearance = eval.signedDistance(q).distance_mm;
-  const Eigen::VectorXd q_settled = search.predictManikinConfig(q, tip, q[hand.wrist_rotation], true, nullptr);
+  const Eigen::VectorXd q_settled = search.predictManikinConfig(q, tip, c.theta_rad, true, &R_hold);
   if (search.reached() && (eval.framePosition(q_settled, hand.end_effector) - tip).norm() < 0.5) {
     const double d_settled = eval.signedDistance(q_settled).distance_mm;
     if (d_settled > goal_clearance && stepFree(q, q_settled, nullptr)) {
@@ -861,31 +916,70 @@ std::string insertionFailure(AngleSearch& search, const InsertionInputs& in, con
                   best.theta_deg, best.first_contact_obstacle.c_str());
     return text;
   }
-  const double depth = std::max(0.0, best.insertion_depth_mm);
-  if (!best.first_contact_obstacle.empty()) {
-    std::snprintf(text, sizeof text,
-                  "the hand stopped at the opening: at theta %.0f deg the %s met %s%s%s %.0f mm past p_T, and the "
-                  "fingertip ends %.0f mm past p_T",
-                  best.theta_deg, best.first_contact_shape.c_str(),
-                  best.first_contact_obstacle.rfind("the manikin", 0) == 0 ? "" : "'",
-                  best.first_contact_obstacle.c_str(),
-                  best.first_contact_obstacle.rfind("the manikin", 0) == 0 ? "" : "'",
-                  std::max(0.0, best.first_contact_depth_mm), depth);
+  const double depth = best.insertion_depth_mm;
+  const Eigen::Vector3d& p_N = in.waypoints.back();
+  const bool self = best.first_contact_obstacle.rfind("the manikin", 0) == 0;
+  const std::string touched = self ? best.first_contact_obstacle : "'" + best.first_contact_obstacle + "'";
+  if (best.first_contact_obstacle.empty()) {
+    std::snprintf(text, sizeof text, "at theta %.0f deg the fingertip went %.0f mm past p_T without touching anything",
+                  best.theta_deg, std::max(0.0, depth));
     why = text;
-    if (best.first_contact_obstacle.rfind("the manikin", 0) != 0) {
-      const Eigen::Vector3d direction = (in.waypoints.back() - best.p_T).normalized();
-      const Eigen::Vector3d at = best.p_T + (best.first_contact_point_W - best.p_T).dot(direction) * direction;
-      const auto [narrowest, widest] = openingWidths(eval.world(), at, direction);
+  } else if (!(best.first_contact_depth_mm >= 0.0)) {
+    // The contact came before the insertion began: on the way to p_T.
+    std::snprintf(text, sizeof text,
+                  "the hand did not reach the opening: at theta %.0f deg the %s touched %s on the way, %.0f mm before "
+                  "p_T (the start of the straight insertion), %.0f mm from p_G",
+                  best.theta_deg, best.first_contact_shape.c_str(), touched.c_str(), -best.first_contact_depth_mm,
+                  (p_N - tip).norm());
+    why = text;
+    // The opening: the narrowest place of the sphere path's last stretch.
+    const auto& p = in.waypoints;
+    std::size_t narrowest_k = p.size() - 1;
+    double least = std::numeric_limits<double>::infinity(), along = 0.0;
+    for (std::size_t k = p.size() - 1; k > 0 && along < kOpeningSearchMm; --k) {
+      along += (p[k] - p[k - 1]).norm();
+      const double clear = eval.world().sphereDistance(p[k - 1], 0.0);
+      if (clear < least) {
+        least = clear;
+        narrowest_k = k - 1;
+      }
+    }
+    if (std::isfinite(least) && narrowest_k + 1 < p.size()) {
+      const auto [narrowest, widest] = openingWidths(eval.world(), p[narrowest_k], p[narrowest_k + 1] - p[narrowest_k]);
       std::snprintf(text, sizeof text,
-                    "; the opening there is %.0f mm at its narrowest and %.0f mm at its widest, the hand %.0f mm "
-                    "thick at the knuckles and %.0f mm broad",
+                    "; the sphere path's narrowest place before p_G is %.0f mm wide (%.0f mm across the other way), "
+                    "the hand %.0f mm thick at the knuckles and %.0f mm broad",
                     narrowest, widest, hand.hand_thickness_mm, search.rigid().breadth_mm);
       why += text;
     }
+    return why;
   } else {
-    std::snprintf(text, sizeof text, "at theta %.0f deg the fingertip went %.0f mm past p_T without touching anything",
-                  best.theta_deg, depth);
+    std::snprintf(text, sizeof text,
+                  "the hand stopped at the opening: at theta %.0f deg the %s met %s %.0f mm past p_T, and the "
+                  "fingertip ends %.0f mm past p_T",
+                  best.theta_deg, best.first_contact_shape.c_str(), touched.c_str(), best.first_contact_depth_mm,
+                  std::max(0.0, depth));
     why = text;
+  }
+  // The opening: the narrowest place of the straight insertion p_T -> p_N.
+  const Eigen::Vector3d direction = (p_N - best.p_T).normalized();
+  const double length = (p_N - best.p_T).norm();
+  double least = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d narrowest_at = p_N;
+  for (double t = 0.0; t <= length; t += 1.0) {
+    const double clear = eval.world().sphereDistance(best.p_T + t * direction, 0.0);
+    if (clear < least) {
+      least = clear;
+      narrowest_at = best.p_T + t * direction;
+    }
+  }
+  if (std::isfinite(least)) {
+    const auto [narrowest, widest] = openingWidths(eval.world(), narrowest_at, direction);
+    std::snprintf(text, sizeof text,
+                  "; the opening along the insertion is %.0f mm at its narrowest and %.0f mm across the other way, "
+                  "the hand %.0f mm thick at the knuckles and %.0f mm broad",
+                  narrowest, widest, hand.hand_thickness_mm, search.rigid().breadth_mm);
+    why += text;
   }
   const auto& gap = in.study->task.gap;
   if (gap) {
@@ -919,6 +1013,18 @@ HandPlan planInsertion(const InsertionInputs& in) {
 
   HandPlan plan;
   plan.side = in.side;
+  SharedTrace shared;
+  {
+    const auto trace_start = Clock::now();
+    Worker w = make_worker();
+    const std::unique_ptr<IkSolver> ik = prepared.backends.ik->clone();
+    w.search->setIk(*ik);
+    const long before = w.search->evaluator().distanceQueries();
+    w.search->traceShared(shared);
+    shared.counters.distance_queries = w.search->evaluator().distanceQueries() - before;
+    addCounters(plan.counters, shared.counters);
+    plan.times.trace_s += secondsSince(trace_start);
+  }
   std::vector<AngleOutcome> outcomes(angles.size());
   std::mutex progress_mutex;
   int done = 0;
@@ -926,6 +1032,7 @@ HandPlan planInsertion(const InsertionInputs& in) {
   parallelFor<Worker>(static_cast<int>(angles.size()), threads, make_worker, [&](Worker& w, int i) {
     const std::unique_ptr<IkSolver> ik = prepared.backends.ik->clone();
     w.search->setIk(*ik);
+    w.search->setSharedTrace(shared);
     outcomes[i] = w.search->searchAngle(i, angles[i]);
     if (in.progress) {
       const std::lock_guard<std::mutex> lock(progress_mutex);

@@ -16,6 +16,39 @@ constexpr int kSpineSamples = 256;
 // Corners are enumerated up to this many spine joints (2^n configurations).
 constexpr int kMaxCornerJoints = 10;
 
+struct Range {
+  int link;
+  double lo, hi;
+};
+
+// The farthest the origin of `joint`'s frame moves from its place at q when
+// the listed joints take values in their ranges: every corner (up to
+// kMaxCornerJoints joints), then seeded samples between.
+double farthestDisplacement(const ManikinModel& model, const Eigen::VectorXd& q, int joint,
+                            const std::vector<Range>& ranges) {
+  KinematicsData data(model);
+  forwardKinematics(model, data, q);
+  const Eigen::Vector3d origin = data.p_WJ[joint];
+  double farthest = 0.0;
+  Eigen::VectorXd q_try = q;
+  const auto measure = [&] {
+    forwardKinematics(model, data, q_try);
+    farthest = std::max(farthest, (data.p_WJ[joint] - origin).norm());
+  };
+  if (static_cast<int>(ranges.size()) <= kMaxCornerJoints) {
+    for (unsigned corner = 0; corner < (1u << ranges.size()); ++corner) {
+      for (std::size_t j = 0; j < ranges.size(); ++j) q_try[ranges[j].link] = (corner >> j) & 1u ? ranges[j].hi : ranges[j].lo;
+      measure();
+    }
+  }
+  std::mt19937_64 rng(0x5EEDu);
+  for (int k = 0; k < kSpineSamples; ++k) {
+    for (const Range& r : ranges) q_try[r.link] = std::uniform_real_distribution<double>(r.lo, r.hi)(rng);
+    measure();
+  }
+  return farthest;
+}
+
 }  // namespace
 
 ReachBall handReach(const ManikinModel& model, Side side, const Eigen::VectorXd& q, const std::string& foot_lock) {
@@ -36,47 +69,28 @@ ReachBall handReach(const ManikinModel& model, Side side, const Eigen::VectorXd&
   }
   ball.arm_mm += (data.X_WF[hand.end_effector].translation() - previous).norm();
 
-  // The spine: revolute joints between the root's links (which carry both
-  // legs) and the arm.
+  // The spine: revolute joints between the links both legs hang from and
+  // the arm; with a foot locked, the pelvis's own turns (the root's revolute
+  // joints) too, each within kMaxPelvisLeanDeg of its value at q.
   const int right_sole = model.frames[model.right_foot.sole].link;
   const int left_sole = model.frames[model.left_foot.sole].link;
-  std::vector<int> spine;
-  int pelvis = -1;  // the last link both legs hang from: its joint turns about the hips
+  const bool locked = foot_lock != "none";
+  std::vector<Range> spine, trunk;
   for (int link : model.chain(model.links[hand.shoulder_root].parent)) {
+    const Link& l = model.links[link];
+    if (l.type != JointType::kRevolute) continue;
     const bool trunk_base = model.isAncestor(link, right_sole) && model.isAncestor(link, left_sole);
-    if (trunk_base) pelvis = link;
-    if (!trunk_base && model.links[link].type == JointType::kRevolute) spine.push_back(link);
-  }
-  const auto displacement = [&](const Eigen::VectorXd& q_spine) {
-    forwardKinematics(model, data, q_spine);
-    return (data.p_WJ[hand.shoulder_root] - ball.center_W).norm();
-  };
-  Eigen::VectorXd q_try = q;
-  if (static_cast<int>(spine.size()) <= kMaxCornerJoints) {
-    for (unsigned corner = 0; corner < (1u << spine.size()); ++corner) {
-      for (std::size_t j = 0; j < spine.size(); ++j) {
-        const Link& l = model.links[spine[j]];
-        q_try[spine[j]] = (corner >> j) & 1u ? l.upper : l.lower;
-      }
-      ball.trunk_mm = std::max(ball.trunk_mm, displacement(q_try));
+    if (!trunk_base) {
+      spine.push_back({link, l.lower, l.upper});
+      trunk.push_back(spine.back());
+    } else if (locked) {
+      const double lean = kMaxPelvisLeanDeg * std::numbers::pi / 180.0;
+      trunk.push_back({link, std::max(l.lower, q[link] - lean), std::min(l.upper, q[link] + lean)});
     }
   }
-  std::mt19937_64 rng(0x5EEDu);
-  for (int k = 0; k < kSpineSamples; ++k) {
-    for (int link : spine) {
-      const Link& l = model.links[link];
-      q_try[link] = std::uniform_real_distribution<double>(l.lower, l.upper)(rng);
-    }
-    ball.trunk_mm = std::max(ball.trunk_mm, displacement(q_try));
-  }
-
-  // The pelvis over a locked foot: a lean about the hips, which carries the
-  // arm's first joint on a circle of the hips' distance, and a shift.
-  if (foot_lock != "none") {
-    forwardKinematics(model, data, q);
-    const Eigen::Vector3d hips = pelvis >= 0 ? data.p_WJ[pelvis] : ball.center_W;
-    const double lever = (ball.center_W - hips).norm() + ball.trunk_mm;
-    ball.lean_mm = 2.0 * lever * std::sin(0.5 * kMaxPelvisLeanDeg * std::numbers::pi / 180.0) + kMaxPelvisShiftMm;
+  ball.trunk_mm = farthestDisplacement(model, q, hand.shoulder_root, spine);
+  if (locked) {
+    ball.lean_mm = farthestDisplacement(model, q, hand.shoulder_root, trunk) - ball.trunk_mm + kMaxPelvisShiftMm;
   }
   ball.radius_mm = ball.arm_mm + ball.trunk_mm + ball.lean_mm;
   return ball;

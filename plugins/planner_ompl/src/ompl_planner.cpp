@@ -27,6 +27,9 @@ constexpr std::uint64_t kAttemptsPerRoute = 10'000;
 // A route this close to the straight distance cannot be bettered by much: no
 // further routes are searched.
 constexpr double kGoodEnoughRatio = 1.05;
+// String pulling of each route: vertex spacing, mm, and passes.
+constexpr double kTautSpacingMm = 5.0;
+constexpr int kTautPasses = 4;
 
 unsigned int defaultImprovementIterations(const std::string& algorithm) {
   if (algorithm == "RRTstar") return 1000;
@@ -282,6 +285,8 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
   search.seed = request.seed;
   Polyline feasible;
   bool stopped_by_time = false;
+  search.line_fraction = options_.line_fraction;
+  if (search.line_fraction > 0.0) search.line = std::make_shared<PathHint>(Polyline{start, goal}, probe);
   if (segmentKeepsClearance(probe, start, goal, 0.0, resolution)) {
     feasible = {start, goal};
     note = "straight segment";
@@ -308,13 +313,16 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
           why += "; the narrowest passage on the best route found is about " + mm(attempts.narrowest_passage_mm) +
                  " mm wide, the sphere needs " + mm(2.0 * radius) + " mm";
         }
-        why += " (" + attempts.summary + (attempts.stopped_by_time ? ", stopped by the time limit" : "") + ")";
+        why += " (" + attempts.summary +
+               (attempts.stopped_by_time ? ", stopped by the time limit of " + mm(time_limit) + " s" : "") + ")";
         return failure(PathStatus::kNoPath, why);
       }
       if (route == 0) first_summary = attempts.summary;
       search.attempt = kSimplifierAttempt + static_cast<std::uint64_t>(route) * kAttemptsPerRoute;
       Polyline path = simplifyWithOmpl(probe, attempts.path, search, options_.simplify_rounds, false, deadline);
       if (!checkPath(probe, path, resolution).free) path = attempts.path;
+      const Polyline taut = pullTaut(probe, path, kTautSpacingMm, resolution, kTautPasses);
+      if (checkPath(probe, taut, resolution).free) path = taut;
       const double length = pathLength(path);
       ++found;
       longest = std::max(longest, length);
@@ -342,7 +350,11 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
     optimize.hint_fraction = kHintFraction;
     optimize.attempt = kOptimizerAttempt;
     const SearchOutcome outcome = searchWithOmpl(probe, start, goal, optimize, deadline);
-    if (outcome.solved && checkPath(probe, outcome.path, resolution).free) {
+    const double longest = (1.0 + options_.max_stretch) * pathLength(feasible);
+    if (outcome.solved && pathLength(outcome.path) > longest) {
+      note += "; " + options_.algorithm + "'s path left out (it lengthened the route by more than " +
+              mm(100.0 * options_.max_stretch) + " %)";
+    } else if (outcome.solved && checkPath(probe, outcome.path, resolution).free) {
       // Shortcuts judged by the objective keep what the optimizer gained.
       const Polyline simplified =
           simplifyWithOmpl(probe, outcome.path, optimize, options_.simplify_rounds, true, deadline);
@@ -355,7 +367,8 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
     stopped_by_time = stopped_by_time || outcome.stopped_by_time;
   }
 
-  // Clearance.
+  // Clearance, traded against length: the smoothing may lengthen the route
+  // by max_stretch at most, so that it does not become a detour of its own.
   Polyline best = feasible;
   if (options_.smooth_iterations > 0 && preferred > 0.0 && !deadline.passed()) {
     SmoothingSettings smoothing;
@@ -365,11 +378,15 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
     smoothing.check_spacing_mm = resolution;
     const Polyline smoothed = smoothForClearance(probe, feasible, smoothing, deadline);
     const Polyline reduced = reduceKeepingClearance(probe, smoothed, smoothing, deadline);
-    if (checkPath(probe, reduced, resolution).free) {
-      best = reduced;
-    } else if (checkPath(probe, smoothed, resolution).free) {
-      best = smoothed;
+    const double longest = (1.0 + options_.max_stretch) * pathLength(feasible);
+    for (const Polyline* candidate : {&reduced, &smoothed}) {
+      if (pathLength(*candidate) <= longest && checkPath(probe, *candidate, resolution).free) {
+        best = *candidate;
+        break;
+      }
     }
+    if (best == feasible) note += "; clearance smoothing left out (it lengthened the route by more than " +
+                                  mm(100.0 * options_.max_stretch) + " %)";
   }
   if (stopped_by_time || deadline.passed()) {
     note += "; stopped by the time limit (" + mm(time_limit) + " s): another run may differ";

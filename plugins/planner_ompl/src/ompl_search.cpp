@@ -71,6 +71,8 @@ Problem makeProblem(SphereProbe& probe, const Eigen::Vector3d& start_W, const Ei
   bias.medial_fraction = settings.medial_fraction;
   bias.hint = settings.hint;
   bias.hint_fraction = settings.hint ? settings.hint_fraction : 0.0;
+  bias.line = settings.line;
+  bias.line_fraction = settings.line ? settings.line_fraction : 0.0;
   p.space->setStateSamplerAllocator([next_seed = p.next_seed, bias](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     return std::make_shared<SphereStateSampler>(s, next_seed(), bias);
   });

@@ -26,6 +26,8 @@ struct SearchSettings {
   double medial_fraction = 0.5;
   std::shared_ptr<const PathHint> hint;  // a known feasible path to sample around, if any
   double hint_fraction = 0.0;
+  std::shared_ptr<const PathHint> line;  // the straight segment start -> goal, to sample around
+  double line_fraction = 0.0;
   double preferred_clearance_mm = 15.0;
   double clearance_weight = 4.0;
   std::uint64_t seed = 1;

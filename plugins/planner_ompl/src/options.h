@@ -45,11 +45,18 @@ struct OmplPlannerOptions {
   // Share of the planner's samples drawn near the medial axis of the free space
   // (uniform samples moved uphill in clearance), which finds narrow gaps; 0 = uniform only.
   double medial_fraction = 0.5;
+  // Share of the route searches' samples drawn around the straight line from
+  // start to goal and retracted onto the medial axis: they find the opening
+  // next to where the direct way is blocked; 0 turns them off.
+  double line_fraction = 0.3;
   // Rounds of OMPL's PathSimplifier (vertex reduction, shortcuts, collapsing close vertices).
   int simplify_rounds = 3;
   // Iterations of the clearance smoothing (0 turns it off) and its waypoint spacing, mm.
   int smooth_iterations = 60;
   double smooth_spacing_mm = 4.0;
+  // The smoothing's result is kept only when it lengthens the route by this
+  // fraction at most (clearance is a soft goal, traded against length).
+  double max_stretch = 0.1;
   // Objective of the optimizing planners: cost = length * (1 + clearance_weight * deficit^2),
   // deficit = max(0, 1 - clearance / preferred_clearance).
   double clearance_weight = 4.0;

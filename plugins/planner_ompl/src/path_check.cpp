@@ -95,4 +95,35 @@ double segmentMinClearance(SphereProbe& probe, const Eigen::Vector3d& a_W, const
   return least;
 }
 
+Polyline densify(const Polyline& path, double spacing_mm) {
+  if (path.size() < 2) return path;
+  Polyline out{path.front()};
+  for (std::size_t s = 1; s < path.size(); ++s) {
+    const int n = std::max(1, static_cast<int>(std::ceil((path[s] - path[s - 1]).norm() / spacing_mm)));
+    for (int i = 1; i <= n; ++i) out.push_back(path[s - 1] + (path[s] - path[s - 1]) * (static_cast<double>(i) / n));
+  }
+  return out;
+}
+
+Polyline pullTaut(SphereProbe& probe, const Polyline& path, double spacing_mm, double resolution_mm, int passes) {
+  Polyline current = path;
+  for (int pass = 0; pass < passes && current.size() > 2; ++pass) {
+    const Polyline dense = densify(current, spacing_mm);
+    const std::size_t last = dense.size() - 1;
+    Polyline out{dense.front()};
+    for (std::size_t i = 0; i < last;) {
+      // The farthest vertex reached by free segments from dense[i], scanning on
+      // until the first one that is not (dense[i] -> dense[i + 1] lies on the
+      // path, which is free).
+      std::size_t j = i + 1;
+      while (j < last && motionFree(probe, dense[i], dense[j + 1], resolution_mm, j + 1 == last)) ++j;
+      out.push_back(dense[j]);
+      i = j;
+    }
+    if (!(pathLength(out) < pathLength(current) - 1e-3)) break;
+    current = std::move(out);
+  }
+  return current;
+}
+
 }  // namespace narrowgap::ompl_planner

@@ -47,4 +47,15 @@ bool motionFree(SphereProbe& probe, const Eigen::Vector3d& a_W, const Eigen::Vec
 double segmentMinClearance(SphereProbe& probe, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                            double spacing_mm);
 
+// The path with vertices inserted so that none is more than spacing_mm from the next.
+Polyline densify(const Polyline& path, double spacing_mm);
+
+// String pulling: the path's vertices every spacing_mm, and from each kept
+// vertex a straight segment to the farthest later one reached by a run of
+// free segments; `passes` times, while the path gets shorter. The route keeps
+// its way round the obstacles (through a hole, not round its wall) and
+// becomes nearly taut: OMPL's random shortcuts rarely find the line through
+// a narrow hole.
+Polyline pullTaut(SphereProbe& probe, const Polyline& path, double spacing_mm, double resolution_mm, int passes);
+
 }  // namespace narrowgap::ompl_planner

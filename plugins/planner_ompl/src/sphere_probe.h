@@ -22,6 +22,9 @@ double checkMargin(double radius_mm, double spacing_mm);
 // the hand's reach when the request gives one. Both are convex, and so is
 // their intersection: a segment whose two ends are inside lies inside.
 struct Region {
+  Region() = default;
+  Region(const Aabb& box_W) : box(box_W) {}  // NOLINT(google-explicit-constructor): a box is a region
+
   Aabb box;
   Eigen::Vector3d reach_center_W = Eigen::Vector3d::Zero();
   double reach_radius_mm = std::numeric_limits<double>::infinity();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace narrowgap::ompl_planner {
 namespace ob = ompl::base;
@@ -14,6 +15,7 @@ constexpr int kBisections = 6;
 constexpr double kMinHintSigmaMm = 0.2;
 constexpr double kHintPieceMm = 1.0;
 constexpr double kMinWeightClearanceMm = 0.5;  // caps the weight of a piece at 2 per mm
+constexpr double kLineSigmasMm[] = {10.0, 30.0, 90.0};
 }  // namespace
 
 PathHint::PathHint(const std::vector<Eigen::Vector3d>& path_W, SphereProbe& probe) {
@@ -65,6 +67,8 @@ void SphereStateSampler::sampleUniform(ob::State* state) {
   const double u = rng_.uniform01();
   if (bias_.hint && u < bias_.hint_fraction) {
     sampleHint(p);
+  } else if (bias_.line && u < bias_.hint_fraction + bias_.line_fraction) {
+    sampleLine(p);
   } else if (u >= 1.0 - bias_.medial_fraction * (1.0 - bias_.hint_fraction)) {
     if (!retract(p)) return;
   } else {
@@ -80,6 +84,17 @@ void SphereStateSampler::sampleHint(Eigen::Vector3d& p_W) {
   Eigen::Vector3d q = on_path;
   for (int i = 0; i < 3; ++i) q[i] += rng_.gaussian(0.0, sigma);
   p_W = bias_.probe->inside(q) ? q : on_path;
+}
+
+void SphereStateSampler::sampleLine(Eigen::Vector3d& p_W) {
+  double clearance = 0.0;
+  const Eigen::Vector3d on_line = bias_.line->at(rng_.uniform01(), &clearance);
+  const double sigma = kLineSigmasMm[rng_.uniformInt(0, static_cast<int>(std::size(kLineSigmasMm)) - 1)];
+  Eigen::Vector3d q = on_line;
+  for (int i = 0; i < 3; ++i) q[i] += rng_.gaussian(0.0, sigma);
+  if (!bias_.probe->inside(q)) return;  // keep the uniform sample
+  p_W = q;
+  retract(p_W);
 }
 
 bool SphereStateSampler::retract(Eigen::Vector3d& p_W) {

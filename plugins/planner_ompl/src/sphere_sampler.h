@@ -36,6 +36,8 @@ struct SamplingBias {
   double medial_fraction = 0.0;  // share of samples moved onto the medial axis
   std::shared_ptr<const PathHint> hint;
   double hint_fraction = 0.0;  // share of samples drawn around the hint
+  std::shared_ptr<const PathHint> line;
+  double line_fraction = 0.0;  // share of samples drawn around the straight line start -> goal
 };
 
 // Uniform samples, a share of them retracted onto the medial axis of the free
@@ -44,7 +46,13 @@ struct SamplingBias {
 // another obstacle is as near, which happens in every gap. A walk that leaves
 // the bounds keeps the uniform point. Hint samples: a point of the hint path
 // (PathHint's weights), moved by Gaussian noise of half the clearance there, so
-// that trees and roadmaps can follow a known narrow passage.
+// that trees and roadmaps can follow a known narrow passage. Line samples: a
+// point of the straight segment from start to goal (PathHint's weights, so
+// mostly where the segment is blocked), moved by Gaussian noise of 10, 30 or
+// 90 mm, then retracted onto the medial axis: they find the openings next to
+// where the direct way is blocked (a slot in a panel), which uniform samples of
+// a large space rarely hit, so that the tree's route goes through them rather
+// than round the panel.
 class SphereStateSampler : public ompl::base::RealVectorStateSampler {
  public:
   SphereStateSampler(const ompl::base::StateSpace* space, std::uint32_t seed, SamplingBias bias);
@@ -53,6 +61,7 @@ class SphereStateSampler : public ompl::base::RealVectorStateSampler {
  private:
   bool retract(Eigen::Vector3d& p_W);
   void sampleHint(Eigen::Vector3d& p_W);
+  void sampleLine(Eigen::Vector3d& p_W);
   SamplingBias bias_;
 };
 

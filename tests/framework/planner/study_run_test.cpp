@@ -90,6 +90,19 @@ double signedDistance(const ManikinModel& model, CollisionWorld& world, const Ei
   return world.minBodyDistance(DistanceQuery{}).distance_mm;
 }
 
+// The least distance between the shapes of a self-collision pair.
+double selfDistance(const ManikinModel& model, CollisionWorld& world, const Eigen::VectorXd& q) {
+  KinematicsData data(model);
+  forwardKinematics(model, data, q);
+  updateShapes(model, data);
+  world.setBodyPoses(data.X_WS);
+  std::vector<ShapeDistance> pairs;
+  world.selfDistances(std::numeric_limits<double>::infinity(), pairs);
+  double least = std::numeric_limits<double>::infinity();
+  for (const ShapeDistance& d : pairs) least = std::min(least, d.distance_mm);
+  return least;
+}
+
 void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
   const Study study = loadStudy(study_file);
   const auto model = buildDefaultManikin(study.manikin.stature_mm.value_or(1755.0));
@@ -107,10 +120,11 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
       EXPECT_LE(motion.back()[i], model->links[i].upper + 1e-6) << model->links[i].joint_name << " at " << k;
     }
   }
-  // Collision free at each configuration and at states between them, the
-  // joints interpolated in steps of at most 0.05 degree or 0.5 mm.
+  // Free of obstacles and of self-contact at each configuration and at states
+  // between them, the joints interpolated in steps of at most 0.05 degree or 0.5 mm.
   for (std::size_t k = 0; k < motion.size(); ++k) {
     ASSERT_GT(signedDistance(*model, *world, motion[k]), 0.0) << "configuration " << k;
+    ASSERT_GT(selfDistance(*model, *world, motion[k]), 0.0) << "self-contact at configuration " << k;
     if (k == 0) continue;
     const Eigen::VectorXd dq = motion[k] - motion[k - 1];
     double steps = 1.0;
@@ -119,8 +133,9 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
       steps = std::max(steps, std::ceil(std::abs(dq[i]) / res));
     }
     for (int s = 1; s < steps; ++s) {
-      ASSERT_GT(signedDistance(*model, *world, motion[k - 1] + (s / steps) * dq), 0.0)
-          << "between configurations " << k - 1 << " and " << k;
+      const Eigen::VectorXd q = motion[k - 1] + (s / steps) * dq;
+      ASSERT_GT(signedDistance(*model, *world, q), 0.0) << "between configurations " << k - 1 << " and " << k;
+      ASSERT_GT(selfDistance(*model, *world, q), 0.0) << "self-contact between configurations " << k - 1 << " and " << k;
     }
   }
   // The final fingertip (recomputed by forward kinematics) inside the gap box.

@@ -18,16 +18,16 @@ struct ReachBall {
   double radius_mm = 0.0;     // arm_mm + trunk_mm + lean_mm
   double arm_mm = 0.0;        // the arm's chain stretched straight: first arm joint to the middle fingertip
   double trunk_mm = 0.0;      // farthest the spine's joints move the arm's first joint, within their limits
-  double lean_mm = 0.0;       // what a locked foot adds: the pelvis leaning and shifting over it
+  double lean_mm = 0.0;       // what a locked foot adds: the pelvis turning with the spine, and shifting
   bool contains(const Eigen::Vector3d& p_W) const { return (p_W - center_W).norm() <= radius_mm; }
   double beyondMm(const Eigen::Vector3d& p_W) const { return (p_W - center_W).norm() - radius_mm; }
 };
 
-// Largest forward or sideways lean of the pelvis over a locked foot that the
-// reach allows for, degrees, and the shift of the hips it may come with, mm:
-// more than a worker can hold while keeping balance, so that the ball is an
-// upper bound.
-inline constexpr double kMaxPelvisLeanDeg = 45.0;
+// Largest turn of the pelvis over a locked foot (each of the root's revolute
+// joints, on top of the spine's own range) that the reach allows for,
+// degrees, and the shift of the hips it may come with, mm: more than a worker
+// holds while keeping balance, so that the ball is an upper bound.
+inline constexpr double kMaxPelvisLeanDeg = 30.0;
 inline constexpr double kMaxPelvisShiftMm = 150.0;
 
 // The reach of `side`'s middle fingertip from configuration q. The arm's
@@ -35,7 +35,7 @@ inline constexpr double kMaxPelvisShiftMm = 150.0;
 // farther from the first arm joint than the chain's links laid end to end);
 // the spine's contribution is the largest displacement of that joint over
 // the corners of the spine joints' limits (few joints: every corner) and
-// seeded samples between; the pelvis may lean and shift only when a foot is
+// seeded samples between; the pelvis may turn and shift only when a foot is
 // locked (foot_lock != "none"), since otherwise the root does not move.
 ReachBall handReach(const ManikinModel& model, Side side, const Eigen::VectorXd& q, const std::string& foot_lock);
 

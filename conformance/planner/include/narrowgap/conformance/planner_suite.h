@@ -36,6 +36,9 @@ struct PlannerBackend {
   double time_slack_s = 2.0;                   // how much later than its limit that case may return
   // Least clearance the path must keep in the 60 mm corridor (preferred 15 mm, at most 25 mm possible).
   double corridor_min_clearance_mm = 10.0;
+  // Longest path accepted, as a multiple of the shortest, where a detour round
+  // an obstacle is possible (the panel with a hole).
+  double detour_ratio = 1.2;
 };
 
 std::ostream& operator<<(std::ostream& out, const PlannerBackend& backend);
