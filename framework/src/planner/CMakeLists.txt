@@ -3,6 +3,7 @@ target_sources(narrowgap_framework PRIVATE
   compare.cpp
   insertion_planner.cpp
   path_resampling.cpp
+  insertion_steps.cpp
   progress.cpp
   reach.cpp
   pose_evaluator.cpp

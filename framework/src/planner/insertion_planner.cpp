@@ -12,30 +12,11 @@
 #include <thread>
 
 #include "narrowgap/planner/gap_region.h"
+#include "narrowgap/planner/insertion_steps.h"
 #include "narrowgap/planner/pose_evaluator.h"
 #include "narrowgap/planner/study_setup.h"
 
 namespace narrowgap {
-
-Eigen::Matrix3d insertionOrientation(const Eigen::Vector3d& direction_W, double theta_rad, Side side,
-                                     const Eigen::Vector3d& medial_W, const Eigen::Vector3d& distal_EF,
-                                     const Eigen::Vector3d& palmar_EF) {
-  const Eigen::Vector3d d = direction_W.normalized();
-  Eigen::Vector3d reference = medial_W - medial_W.dot(d) * d;
-  if (reference.norm() < 0.1 * medial_W.norm()) reference = Eigen::Vector3d::UnitZ() - d.z() * d;
-  reference.normalize();
-  // Positive theta supinates: for the right hand a turn about the distal
-  // axis from the medial side toward up, for the left hand the other way.
-  const double roll = side == Side::kRight ? theta_rad : -theta_rad;
-  const Eigen::Vector3d palmar_W = Eigen::AngleAxisd(roll, d) * reference;
-  // The rotation taking (distal, palmar, distal x palmar) of EF onto (d, palmar_W, d x palmar_W).
-  Eigen::Matrix3d target;
-  target << d, palmar_W, d.cross(palmar_W);
-  Eigen::Matrix3d own;
-  const Eigen::Vector3d palmar = (palmar_EF - palmar_EF.dot(distal_EF) * distal_EF).normalized();
-  own << distal_EF, palmar, distal_EF.cross(palmar);
-  return target * own.transpose();
-}
 
 namespace {
 
@@ -76,17 +57,10 @@ struct AngleCandidate {
   Eigen::Vector3d p_T = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_TS = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_NS = Eigen::Vector3d::Zero();
-  double neg_dist_sum = -std::numeric_limits<double>::infinity();
-  double min_distance_mm = -std::numeric_limits<double>::infinity();  // tie-break: least distance along it
-  bool ik_cut = false;  // the insertion ends early: IK could not reach its next waypoint
+  InsertionScore score;  // negDistSum and the least distance, of the insertion
 
   bool found() const { return !insertion.empty(); }
-  // The paper keeps the largest negDistSum (least penetration); ties, common
-  // when several samples never touch, go to the larger least distance.
-  bool betterThan(const AngleCandidate& other) const {
-    if (neg_dist_sum != other.neg_dist_sum) return neg_dist_sum > other.neg_dist_sum;
-    return min_distance_mm > other.min_distance_mm;
-  }
+  bool betterThan(const AngleCandidate& other) const { return score.betterThan(other.score); }
 };
 
 struct AngleOutcome {
@@ -114,71 +88,6 @@ struct SharedTrace {
   Counters counters;
 };
 
-// The flat hand as a rigid body in its end-effector frame EF (the middle
-// fingertip), read at q_I: its shapes' poses, its distal and palmar axes and
-// which part of the hand each shape is, for the reasons.
-struct RigidHand {
-  std::vector<int> shapes;
-  std::vector<Eigen::Isometry3d> X_EFS;
-  std::vector<std::string> part;
-  Eigen::Vector3d distal_EF = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3d palmar_EF = Eigen::Vector3d::UnitY();
-  double breadth_mm = 0.0;  // across the palm's shapes, radial to ulnar
-};
-
-RigidHand rigidHand(PoseEvaluator& eval, const HandInfo& hand, const Eigen::VectorXd& q_I, Side side) {
-  const ManikinModel& model = eval.model();
-  eval.place(q_I);
-  const KinematicsData& data = eval.data();
-  const Eigen::Isometry3d X_WEF = data.X_WF[hand.end_effector];
-  const Eigen::Isometry3d X_EFW = X_WEF.inverse();
-  const Eigen::Vector3d wrist_W = data.p_WJ[hand.wrist_rotation];
-  const Eigen::Vector3d tip_W = X_WEF.translation();
-  RigidHand out;
-  out.shapes = hand.hand_shapes;
-  const Eigen::Vector3d distal_W = (tip_W - wrist_W).normalized();
-  Eigen::Vector3d radial_W = data.X_WF[hand.index_tip].translation() - data.X_WF[hand.ring_tip].translation();
-  radial_W = (radial_W - radial_W.dot(distal_W) * distal_W).normalized();
-  // The palm faces the thumb's side turned a quarter about the distal axis:
-  // radial x distal for the right hand, distal x radial for the left.
-  const Eigen::Vector3d palmar_W = side == Side::kRight ? radial_W.cross(distal_W) : distal_W.cross(radial_W);
-  out.distal_EF = X_EFW.linear() * distal_W;
-  out.palmar_EF = X_EFW.linear() * palmar_W;
-  const double length = (tip_W - wrist_W).norm();
-  double widest_palm = 0.0;
-  std::vector<double> radial_offset;
-  for (int s : out.shapes) {
-    out.X_EFS.push_back(X_EFW * data.X_WS[s]);
-    const Eigen::Vector3d c = data.X_WS[s].translation() - wrist_W;
-    const bool finger = c.dot(distal_W) > 0.6 * length;
-    out.part.push_back(finger ? "fingers" : "palm");
-    radial_offset.push_back(c.dot(radial_W));
-    if (!finger) widest_palm = std::max(widest_palm, radial_offset.back());
-  }
-  // The thumb: the palm-level shape farthest to the radial side, when it
-  // stands out from the others.
-  for (std::size_t k = 0; k < out.shapes.size(); ++k) {
-    if (out.part[k] != "palm" || radial_offset[k] < widest_palm) continue;
-    double second = -std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < out.shapes.size(); ++j) {
-      if (j != k && out.part[j] == "palm") second = std::max(second, radial_offset[j]);
-    }
-    if (radial_offset[k] > second + 3.0) out.part[k] = "thumb";
-  }
-  // The palm's breadth: its shapes' extent across the radial axis.
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (std::size_t k = 0; k < out.shapes.size(); ++k) {
-    if (out.part[k] != "palm") continue;
-    const BodyShape& shape = model.body.shapes[out.shapes[k]];
-    const Eigen::Vector3d axis = data.X_WS[out.shapes[k]].linear().col(2);
-    const double half = shape.shape.type == ShapeType::kCapsule ? 0.5 * shape.shape.length_mm * std::abs(axis.dot(radial_W)) : 0.0;
-    low = std::min(low, radial_offset[k] - half - shape.shape.radius_mm);
-    high = std::max(high, radial_offset[k] + half + shape.shape.radius_mm);
-  }
-  out.breadth_mm = high > low ? high - low : 0.0;
-  return out;
-}
-
 // One thread's machinery for Figs. 4 to 6.
 class AngleSearch {
  public:
@@ -192,7 +101,6 @@ class AngleSearch {
         base_problem_(handIkProblem(model_, inputs.side, inputs.study->manikin.foot_lock, inputs.q_I)),
         rigid_(rigidHand(evaluator_, hand_, inputs.q_I, inputs.side)) {
     base_problem_.repulsive = {params_.eta, params_.d_star_mm};
-    for (int s = 0; s < static_cast<int>(model_.body.shapes.size()); ++s) all_shapes_.push_back(s);
     // The manikin's medial side for this hand: toward its left for the right hand.
     const double yaw = inputs.study->manikin.yaw_deg * kDegToRad;
     const Eigen::Vector3d left(-std::sin(yaw), std::cos(yaw), 0.0);
@@ -214,18 +122,9 @@ class AngleSearch {
     return insertionOrientation(direction_W, theta_rad, in_.side, medial_W_, rigid_.distal_EF, rigid_.palmar_EF);
   }
 
-  // The hand alone, rigid, with its end-effector frame at X_WEF: its least
-  // distance to the obstacles and the hand shape (index into rigid_) nearest.
+  // The hand alone, rigid, with its end-effector frame at X_WEF.
   ShapeDistance handDistance(const Eigen::Isometry3d& X_WEF, double max_distance_mm, int* part = nullptr) {
-    for (std::size_t k = 0; k < rigid_.shapes.size(); ++k) body_poses_[rigid_.shapes[k]] = X_WEF * rigid_.X_EFS[k];
-    const ShapeDistance d = evaluator_.shapesDistance(body_poses_, rigid_.shapes, max_distance_mm);
-    if (part) {
-      *part = -1;
-      for (std::size_t k = 0; k < rigid_.shapes.size(); ++k) {
-        if (rigid_.shapes[k] == d.shape) *part = static_cast<int>(k);
-      }
-    }
-    return d;
+    return rigidHandDistance(evaluator_, rigid_, X_WEF, body_poses_, max_distance_mm, part);
   }
 
   AngleOutcome searchAngle(int angle_index, double theta_rad) {
@@ -255,7 +154,7 @@ class AngleSearch {
     std::normal_distribution<double> shift(0.0, params_.sigma_mm);
     sampleAndInsert(*q_T, theta_rad, rng, shift, out);
     if (best.found()) {
-      out.report.neg_dist_sum = best.neg_dist_sum;
+      out.report.neg_dist_sum = best.score.neg_dist_sum;
     } else if (out.report.note.empty()) {
       out.report.note = "no shifted insertion passed the tests in " + std::to_string(out.report.attempts) +
                         " attempts (" + std::to_string(out.report.line_valid) + " passed the fingers' line test, " +
@@ -426,33 +325,21 @@ class AngleSearch {
   bool handPasses(const Eigen::Matrix3d& R_hold, const Eigen::Vector3d& p_T, const Eigen::Vector3d& p_TS,
                   const Eigen::Vector3d& p_NS, AngleReport& report) {
     ++counters_.hand_sweeps;
-    const double length = (p_NS - p_TS).norm();
-    if (length < 1e-9) return true;
-    const Eigen::Vector3d u = (p_NS - p_TS) / length;
     const Eigen::Vector3d toward_goal = (in_.waypoints.back() - p_T).normalized();
     const auto& gap = in_.study->task.gap;
     const auto arrived = [&](const Eigen::Vector3d& tip) {
       return gap ? gapContains(*gap, tip) : (tip - p_T).dot(toward_goal) >= opt_.depth_without_gap_mm;
     };
-    Eigen::Isometry3d X_WEF = Eigen::Isometry3d::Identity();
-    X_WEF.linear() = R_hold;
-    for (double s = 0.0;;) {
-      X_WEF.translation() = p_TS + s * u;
-      int part = -1;
-      // Bounded: a hand farther than the bound from everything may move the bound.
-      const ShapeDistance d = handDistance(X_WEF, kSweepLookaheadMm, &part);
-      if (d.distance_mm <= 0.0) {
-        const double depth = (X_WEF.translation() - p_T).dot(toward_goal);
-        if (std::isnan(report.blocked_depth_mm) || depth > report.blocked_depth_mm) {
-          report.blocked_depth_mm = depth;
-          report.blocking_obstacle = obstacleName(d.obstacle);
-          report.blocking_shape = part >= 0 ? rigid_.part[part] : "hand";
-        }
-        return false;
-      }
-      if (arrived(X_WEF.translation()) || s >= length) return true;
-      s = std::min(length, s + std::clamp(d.distance_mm, opt_.sweep_min_step_mm, kSweepLookaheadMm));
+    const HandSweep sweep = sweepRigidHand(evaluator_, rigid_, body_poses_, R_hold, p_TS, p_NS, arrived,
+                                           opt_.sweep_min_step_mm, kSweepLookaheadMm);
+    if (sweep.passed) return true;
+    const double depth = (sweep.tip_W - p_T).dot(toward_goal);
+    if (std::isnan(report.blocked_depth_mm) || depth > report.blocked_depth_mm) {
+      report.blocked_depth_mm = depth;
+      report.blocking_obstacle = obstacleName(sweep.obstacle);
+      report.blocking_shape = sweep.part >= 0 ? rigid_.part[sweep.part] : "hand";
     }
+    return false;
   }
 
   // Fig. 5, PREDICTMANIKINCONFIG. The paper solves Eq. 2 to the position
@@ -469,23 +356,10 @@ class AngleSearch {
   Eigen::VectorXd predictManikinConfig(const Eigen::VectorXd& q_in, const Eigen::Vector3d& p_target, double theta_rad,
                                        bool colli_avoid, const Eigen::Matrix3d* R_target) {
     Eigen::VectorXd q = q_in;
+    if (!R_target) q[hand_.wrist_rotation] = theta_rad;
+    configureStep(base_problem_, hand_, p_target, R_target, colli_avoid, static_cast<int>(model_.body.shapes.size()),
+                  &evaluator_.world());
     IkProblem& problem = base_problem_;
-    problem.targets[0].p_W = p_target;
-    problem.targets[0].orientation = R_target ? FrameTarget::Orientation::kFull : FrameTarget::Orientation::kNone;
-    if (R_target) {
-      problem.targets[0].R_W = *R_target;
-      addWristRotation(problem);
-    } else {
-      q[hand_.wrist_rotation] = theta_rad;
-      removeWristRotation(problem);
-    }
-    problem.world = &evaluator_.world();
-    problem.self_collision_avoidance = true;
-    if (colli_avoid) {
-      problem.avoid_shapes = all_shapes_;
-    } else {
-      problem.avoid_shapes.clear();
-    }
     ++counters_.ik_solves;
     last_ik_ = ik_->solve(problem, q);
     if (!reached()) ++counters_.ik_failures;
@@ -505,17 +379,6 @@ class AngleSearch {
   }
 
  private:
-  void addWristRotation(IkProblem& problem) const {
-    auto& f = problem.free_joints;
-    if (std::find(f.begin(), f.end(), hand_.wrist_rotation) == f.end()) {
-      f.insert(std::upper_bound(f.begin(), f.end(), hand_.wrist_rotation), hand_.wrist_rotation);
-    }
-  }
-  void removeWristRotation(IkProblem& problem) const {
-    auto& f = problem.free_joints;
-    f.erase(std::remove(f.begin(), f.end(), hand_.wrist_rotation), f.end());
-  }
-
   AngleOutcome& finish(AngleOutcome& out, long queries_before) {
     out.counters = counters_;
     out.counters.distance_queries = evaluator_.distanceQueries() - queries_before;
@@ -531,10 +394,7 @@ class AngleSearch {
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> sampleEndEffectorPositions(
       const Eigen::Vector3d& p_T, const Eigen::Vector3d& p_N, const std::array<Eigen::Vector3d, 3>& v,
       const Eigen::Vector3d& epsilon) {
-    const Eigen::Vector3d n = (p_N - p_T).normalized();
-    // Projecting p + v + epsilon onto the plane through p + v with normal n
-    // removes epsilon's component along n: the same shift for both planes.
-    const Eigen::Vector3d shift = epsilon - epsilon.dot(n) * n;
+    const Eigen::Vector3d shift = projectedShift(epsilon, p_T, p_N);
     const Eigen::Vector3d p_TS = p_T + shift;
     const Eigen::Vector3d p_NS = p_N + shift;
     // The unshifted lines (t = 0) were tested by the caller. The fully
@@ -553,14 +413,8 @@ class AngleSearch {
                     double theta_rad, const Eigen::Matrix3d& R_hold, AngleCandidate& best, AngleReport& report) {
     std::vector<Eigen::VectorXd> configs;
     configs.reserve(params_.insertion_steps + 1);
-    double neg_dist_sum = 0.0;
-    double least = std::numeric_limits<double>::infinity();
+    InsertionScore score;
     Eigen::VectorXd q = q_T;
-    const auto add = [&](double d) {
-      least = std::min(least, d);
-      if (d < 0.0) neg_dist_sum += d;
-    };
-    bool cut = false;
     for (int k = 0; k <= params_.insertion_steps; ++k) {
       const double t = static_cast<double>(k) / params_.insertion_steps;
       const Eigen::VectorXd q_prev = q;
@@ -569,33 +423,22 @@ class AngleSearch {
       // the insertion ends at the last one that was.
       if (!reached()) {
         ++report.ik_failures;
-        cut = true;
         break;
       }
       q = q_next;
       // Distances beyond the least so far (or beyond contact) change neither
       // the sum nor the least: the backend may stop looking there.
-      if (k > 0) add(evaluator_.interpolatedDistance(q_prev, q, 2, std::max(least, 0.0)));
-      add(evaluator_.signedDistance(q, std::max(least, 0.0)).distance_mm);
+      if (k > 0) score.add(evaluator_.interpolatedDistance(q_prev, q, 2, std::max(score.least_mm, 0.0)));
+      score.add(evaluator_.signedDistance(q, std::max(score.least_mm, 0.0)).distance_mm);
       configs.push_back(q);
-      // Bound: the sum and the least distance only fall; a sample already
-      // worse than the best at this angle cannot replace it.
-      if (best.found() && (neg_dist_sum < best.neg_dist_sum ||
-                           (neg_dist_sum == best.neg_dist_sum && least < best.min_distance_mm))) {
-        return;
-      }
+      // Bound: a sample already worse than the best at this angle cannot replace it.
+      if (best.found() && score.cannotBeat(best.score)) return;
     }
-    if (configs.empty()) return;
-    AngleCandidate candidate;
-    candidate.neg_dist_sum = neg_dist_sum;
-    candidate.min_distance_mm = least;
-    if (best.found() && !candidate.betterThan(best)) return;
+    if (configs.empty() || (best.found() && !score.betterThan(best.score))) return;
     best.insertion = std::move(configs);
     best.p_TS = p_TS;
     best.p_NS = p_NS;
-    best.neg_dist_sum = neg_dist_sum;
-    best.min_distance_mm = least;
-    best.ik_cut = cut;
+    best.score = score;
   }
 
   const InsertionInputs& in_;
@@ -606,7 +449,6 @@ class AngleSearch {
   PoseEvaluator evaluator_;
   IkProblem base_problem_;
   RigidHand rigid_;
-  std::vector<int> all_shapes_;
   std::vector<Eigen::Isometry3d> body_poses_;  // scratch for the rigid hand's queries
   Eigen::Vector3d medial_W_ = Eigen::Vector3d::UnitY();
   IkSolver* ik_ = nullptr;
@@ -614,69 +456,6 @@ class AngleSearch {
   IkResult last_ik_;
   Counters counters_;
 };
-
-// Dense check of a motion, up to its first configuration that is in
-// collision with an obstacle or with the body itself, or reached through such
-// a collision (first_bad; size() if none): the least signed distances over
-// the part before it, at every configuration and between consecutive ones.
-struct DenseCheck {
-  double min_distance_mm = std::numeric_limits<double>::infinity();
-  double min_self_distance_mm = std::numeric_limits<double>::infinity();
-  std::size_t first_bad = 0;
-  bool bad_is_self = false;  // the first bad configuration touches the body, not an obstacle
-  ShapeDistance contact;     // at first_bad: the shape and obstacle (or the two self shapes)
-};
-
-// The least obstacle and self distances between qa and qb (qa excluded, qb
-// included), sampled so that no shape moves more than step_mm.
-struct StepDistances {
-  double obstacle_mm = std::numeric_limits<double>::infinity();
-  double self_mm = std::numeric_limits<double>::infinity();
-  ShapeDistance obstacle_contact, self_contact;
-};
-
-StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb,
-                            double step_mm, double obstacle_bound, double self_bound) {
-  StepDistances out;
-  const int substeps = qa ? eval.substepsFor(*qa, qb, step_mm) : 1;
-  for (int k = 1; k <= substeps; ++k) {
-    const Eigen::VectorXd q = qa ? Eigen::VectorXd(*qa + (static_cast<double>(k) / substeps) * (qb - *qa)) : qb;
-    const ShapeDistance d = eval.signedDistance(q, obstacle_bound);
-    if (d.distance_mm < out.obstacle_mm) {
-      out.obstacle_mm = d.distance_mm;
-      out.obstacle_contact = d;
-    }
-    ShapeDistance pair;
-    const double self = eval.selfDistance(q, self_bound, &pair);
-    if (self < out.self_mm) {
-      out.self_mm = self;
-      out.self_contact = pair;
-    }
-    if (out.obstacle_mm <= 0.0 || out.self_mm <= 0.0) break;
-  }
-  return out;
-}
-
-DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& motion, const InsertionOptions& opt) {
-  DenseCheck out;
-  out.first_bad = motion.size();
-  for (std::size_t k = 0; k < motion.size(); ++k) {
-    // Bounded by the least distances so far: the least stay exact.
-    const StepDistances d =
-        stepDistances(eval, k > 0 ? &motion[k - 1] : nullptr, motion[k], opt.dense_step_mm,
-                      std::max(out.min_distance_mm, 0.0), std::max(out.min_self_distance_mm, opt.self_contact_mm));
-    if (d.obstacle_mm <= 0.0 || d.self_mm <= opt.self_contact_mm) {
-      out.first_bad = k;
-      out.bad_is_self = d.obstacle_mm > 0.0;
-      out.contact = out.bad_is_self ? d.self_contact : d.obstacle_contact;
-      if (k == 0) out.min_distance_mm = d.obstacle_mm;
-      break;
-    }
-    out.min_distance_mm = std::min(out.min_distance_mm, d.obstacle_mm);
-    out.min_self_distance_mm = std::min(out.min_self_distance_mm, d.self_mm);
-  }
-  return out;
-}
 
 // Which part of the hand, or which link, a body shape is.
 std::string shapePart(const AngleSearch& search, const ManikinModel& model, int shape) {
@@ -705,10 +484,10 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   m.p_T = c.p_T;
   m.p_TS = c.p_TS;
   m.p_NS = c.p_NS;
-  m.neg_dist_sum = c.neg_dist_sum;
+  m.neg_dist_sum = c.score.neg_dist_sum;
   m.configurations = c.trace;
   m.configurations.insert(m.configurations.end(), c.insertion.begin(), c.insertion.end());
-  const DenseCheck check = denseCheck(eval, m.configurations, opt);
+  const DenseCheck check = denseCheck(eval, m.configurations, opt.dense_step_mm, opt.self_contact_mm);
   if (check.first_bad < m.configurations.size()) {
     const Eigen::Vector3d tip = eval.framePosition(m.configurations[check.first_bad], hand.end_effector);
     m.first_contact_depth_mm = (tip - c.p_T).dot(direction);

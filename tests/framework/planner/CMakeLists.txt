@@ -18,3 +18,10 @@ narrowgap_add_test(planner_benchmark_log_test
   LIBRARIES narrowgap::framework
   LABELS unit)
 target_include_directories(planner_benchmark_log_test PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/planner)
+
+# The insertion planner's steps on hand-made worlds (fcl for the distances).
+narrowgap_add_test(planner_insertion_steps_test
+  SOURCES insertion_steps_test.cpp
+  LIBRARIES narrowgap::framework
+  LABELS unit)
+add_dependencies(planner_insertion_steps_test narrowgap_collision_fcl)

@@ -230,6 +230,15 @@ def check_report(page, folder, out, tag, checks, planned):
       status: document.getElementById('status-badge').textContent
     }))()""")
     checks.expect(charts["summary"] >= 5, f"{tag}: the summary table is filled ({charts['summary']} rows)")
+    reach = page.eval("""(() => { const b = window.narrowgapReport.viewer.reachBall;
+      return b ? { r: b.geometry.boundingSphere ? b.geometry.boundingSphere.radius : (b.geometry.computeBoundingSphere(), b.geometry.boundingSphere.radius),
+                   x: b.position.x, y: b.position.y, z: b.position.z } : null; })()""")
+    result = json.load(open(os.path.join(folder, "result.json")))
+    bound = result.get("sphere_path", {}).get("reach_bound")
+    if bound:
+        checks.expect(reach is not None and abs(reach["r"] - bound["radius"]) < 1e-3 * bound["radius"]
+                      and abs(reach["x"] - bound["center"][0]) < 1e-6,
+                      f"{tag}: the viewer draws the hand's reach ({reach} against {bound['radius']} mm at {bound['center']})")
     page.screenshot(os.path.join(out, f"{tag}-page.png"))
     if planned:
         checks.expect(frames >= 2, f"{tag}: the motion has {frames} configurations")

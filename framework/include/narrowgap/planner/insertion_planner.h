@@ -143,16 +143,6 @@ struct InsertionInputs {
   InsertionOptions options;
 };
 
-// The hand's orientation for an insertion along `direction_W` rolled by
-// theta: its distal axis (wrist to middle fingertip) along the direction, its
-// palm normal turned by theta about it from the reference, the manikin's
-// medial side (the palm facing the body's midline, as the wrist rotation joint
-// at 0); positive theta supinates (palm up for a forward reach). The distal
-// and palmar axes are given in the end-effector frame. Where the direction is
-// within 6 degrees of the medial axis, the reference is the world's up.
-Eigen::Matrix3d insertionOrientation(const Eigen::Vector3d& direction_W, double theta_rad, Side side,
-                                     const Eigen::Vector3d& medial_W, const Eigen::Vector3d& distal_EF,
-                                     const Eigen::Vector3d& palmar_EF);
 
 HandPlan planInsertion(const InsertionInputs& inputs);
 

@@ -59,7 +59,8 @@
     '<span class="ramp"></span>0 to 20 mm</div>' +
     '<div><span class="sw" style="background:#1f6feb"></span>sphere path &amp; waypoints' +
     ' &nbsp;<span class="sw" style="background:#d61f69"></span>fingertip</div>' +
-    '<div><span class="sw" style="background:#b25e09"></span>p_TS \u2192 p_NS &nbsp;<span class="sw" style="background:#1a7f37;opacity:.5"></span>gap region</div>';
+    '<div><span class="sw" style="background:#b25e09"></span>p_TS \u2192 p_NS &nbsp;<span class="sw" style="background:#1a7f37;opacity:.5"></span>gap region' +
+    ' &nbsp;<span class="sw" style="background:#8250df;opacity:.4"></span>hand\'s reach</div>';
 
   let clearanceChart = null;
   // "RightHand capsule 3": several shapes share a link (the fingers on the hand), so number them.

@@ -159,6 +159,15 @@
       marks.add(box);
       this.gapBox = box;
     }
+    // The hand's reach: the ball the sphere path may not leave (sphere_path.reach_bound), faint.
+    const reach = sp.reach_bound;
+    if (reach && reach.radius > 0 && isFinite(reach.radius)) {
+      const wire = new THREE.LineSegments(new THREE.WireframeGeometry(new THREE.SphereBufferGeometry(reach.radius, 24, 12)),
+        new THREE.LineBasicMaterial({ color: 0x8250df, transparent: true, opacity: 0.12, depthWrite: false }));
+      wire.position.fromArray(reach.center);
+      marks.add(wire);
+      this.reachBall = wire;
+    }
     scene.add(marks);
     this.goal = goal ? new THREE.Vector3().fromArray(goal) : null;
   };
