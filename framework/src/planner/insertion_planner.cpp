@@ -58,6 +58,7 @@ struct AngleCandidate {
   Eigen::Vector3d p_TS = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_NS = Eigen::Vector3d::Zero();
   InsertionScore score;  // negDistSum and the least distance, of the insertion
+  std::size_t shared_length = 0;  // trace[0..shared_length) is the shared trace's start
 
   bool found() const { return !insertion.empty(); }
   bool betterThan(const AngleCandidate& other) const { return score.betterThan(other.score); }
@@ -86,6 +87,7 @@ struct SharedTrace {
   std::vector<Eigen::VectorXd> q;
   std::string failure;
   Counters counters;
+  DenseCheck check;  // of q_I, q[0], q[1], ...: each angle's motion starts with a part of it
 };
 
 // One thread's machinery for Figs. 4 to 6.
@@ -117,6 +119,7 @@ class AngleSearch {
   // leaking between angles (determinism across thread counts).
   void setIk(IkSolver& ik) { ik_ = &ik; }
   void setSharedTrace(const SharedTrace& shared) { shared_ = &shared; }
+  const SharedTrace& sharedTrace() const { return *shared_; }
 
   Eigen::Matrix3d alignedOrientation(const Eigen::Vector3d& direction_W, double theta_rad) const {
     return insertionOrientation(direction_W, theta_rad, in_.side, medial_W_, rigid_.distal_EF, rigid_.palmar_EF);
@@ -150,6 +153,7 @@ class AngleSearch {
       return finish(out, queries_before);
     }
     best.p_T = evaluator_.framePosition(*q_T, hand_.end_effector);
+    best.shared_length = shared_length_;
     std::mt19937_64 rng(angleSeed(params_.seed, in_.side, angle_index));
     std::normal_distribution<double> shift(0.0, params_.sigma_mm);
     sampleAndInsert(*q_T, theta_rad, rng, shift, out);
@@ -245,6 +249,7 @@ class AngleSearch {
     }
     trace.push_back(in_.q_I);
     for (long i = 0; i <= k_A; ++i) trace.push_back(shared.q[i]);
+    shared_length_ = trace.size();
     Eigen::VectorXd q = trace.back();
     const Eigen::Quaterniond R_A(evaluator_.framePose(q, hand_.end_effector).linear());
     for (long i = k_A + 1; i <= static_cast<long>(k_T); ++i) {
@@ -289,31 +294,42 @@ class AngleSearch {
         return;
       }
     }
+    // Fig. 4, lines 17-22: up to n1 valid samples, each of up to n2 attempts.
+    struct Valid {
+      Eigen::Vector3d p_TS, p_NS;
+      double least_mm;  // the hand's least clearance in its swept test
+    };
+    std::vector<Valid> samples;
+    auto start = Clock::now();
     for (int i = 0; i < params_.n1; ++i) {
-      // Fig. 4, lines 17-22: up to n2 attempts at a valid sample.
-      auto start = Clock::now();
-      std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> sample;
-      for (int j = 0; j < params_.n2 && !sample; ++j) {
+      for (int j = 0; j < params_.n2; ++j) {
         ++out.report.attempts;
         const Eigen::Vector3d epsilon(shift(rng), shift(rng), shift(rng));
-        sample = sampleEndEffectorPositions(best.p_T, p_N, v, epsilon);
+        const auto sample = sampleEndEffectorPositions(best.p_T, p_N, v, epsilon);
         if (!sample) continue;
         ++out.report.line_valid;
-        if (!handPasses(R_hold, best.p_T, sample->first, sample->second, out.report)) {
+        double least = 0.0;
+        if (!handPasses(R_hold, best.p_T, sample->first, sample->second, out.report, &least)) {
           ++out.report.hand_rejected;
-          sample.reset();
+          continue;
         }
+        samples.push_back({sample->first, sample->second, least});
+        break;
       }
-      out.times.sampling_s += secondsSince(start);
-      if (!sample) continue;
-      ++out.report.valid_samples;
-
-      // Fig. 4, lines 24-32: insert with obstacle avoidance off, summing the
-      // negative signed distances at the waypoints and between them.
-      start = Clock::now();
-      insertSample(q_T, sample->first, sample->second, theta_rad, R_hold, best, out.report);
-      out.times.insertion_s += secondsSince(start);
     }
+    out.times.sampling_s += secondsSince(start);
+    out.report.valid_samples = static_cast<int>(samples.size());
+
+    // Fig. 4, lines 24-32: insert each with obstacle avoidance off, summing the
+    // negative signed distances at the waypoints and between them. The
+    // roomiest first (the hand's clearance in its swept test): the best
+    // insertion is then usually found early and the bound cuts the others
+    // short. The choice is the same in any order.
+    std::stable_sort(samples.begin(), samples.end(),
+                     [](const Valid& a, const Valid& b) { return a.least_mm > b.least_mm; });
+    start = Clock::now();
+    for (const Valid& sample : samples) insertSample(q_T, sample.p_TS, sample.p_NS, theta_rad, R_hold, best, out.report);
+    out.times.insertion_s += secondsSince(start);
   }
 
   // The whole hand's test of a sample that passed the fingers' lines: the
@@ -323,7 +339,7 @@ class AngleSearch {
   // conservative advancement (a translated shape at distance d may move d).
   // Beyond that point the paper's insertion may penetrate and is trimmed.
   bool handPasses(const Eigen::Matrix3d& R_hold, const Eigen::Vector3d& p_T, const Eigen::Vector3d& p_TS,
-                  const Eigen::Vector3d& p_NS, AngleReport& report) {
+                  const Eigen::Vector3d& p_NS, AngleReport& report, double* least_mm) {
     ++counters_.hand_sweeps;
     const Eigen::Vector3d toward_goal = (in_.waypoints.back() - p_T).normalized();
     const auto& gap = in_.study->task.gap;
@@ -332,6 +348,7 @@ class AngleSearch {
     };
     const HandSweep sweep = sweepRigidHand(evaluator_, rigid_, body_poses_, R_hold, p_TS, p_NS, arrived,
                                            opt_.sweep_min_step_mm, kSweepLookaheadMm);
+    *least_mm = sweep.least_mm;
     if (sweep.passed) return true;
     const double depth = (sweep.tip_W - p_T).dot(toward_goal);
     if (std::isnan(report.blocked_depth_mm) || depth > report.blocked_depth_mm) {
@@ -453,6 +470,7 @@ class AngleSearch {
   Eigen::Vector3d medial_W_ = Eigen::Vector3d::UnitY();
   IkSolver* ik_ = nullptr;
   const SharedTrace* shared_ = nullptr;
+  std::size_t shared_length_ = 0;
   IkResult last_ik_;
   Counters counters_;
 };
@@ -487,7 +505,8 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   m.neg_dist_sum = c.score.neg_dist_sum;
   m.configurations = c.trace;
   m.configurations.insert(m.configurations.end(), c.insertion.begin(), c.insertion.end());
-  const DenseCheck check = denseCheck(eval, m.configurations, opt.dense_step_mm, opt.self_contact_mm);
+  const DenseCheck check = denseCheck(eval, m.configurations, opt.dense_step_mm, opt.self_contact_mm,
+                                     search.sharedTrace().check, c.shared_length);
   if (check.first_bad < m.configurations.size()) {
     const Eigen::Vector3d tip = eval.framePosition(m.configurations[check.first_bad], hand.end_effector);
     m.first_contact_depth_mm = (tip - c.p_T).dot(direction);
@@ -800,6 +819,9 @@ HandPlan planInsertion(const InsertionInputs& in) {
     w.search->setIk(*ik);
     const long before = w.search->evaluator().distanceQueries();
     w.search->traceShared(shared);
+    std::vector<Eigen::VectorXd> motion{in.q_I};
+    motion.insert(motion.end(), shared.q.begin(), shared.q.end());
+    shared.check = denseCheck(w.search->evaluator(), motion, in.options.dense_step_mm, in.options.self_contact_mm);
     shared.counters.distance_queries = w.search->evaluator().distanceQueries() - before;
     addCounters(plan.counters, shared.counters);
     plan.times.trace_s += secondsSince(trace_start);
@@ -845,6 +867,7 @@ HandPlan planInsertion(const InsertionInputs& in) {
   parallelFor<Worker>(keep, std::min(threads, keep), make_worker, [&](Worker& w, int i) {
     const std::unique_ptr<IkSolver> ik = prepared.backends.ik->clone();
     w.search->setIk(*ik);
+    w.search->setSharedTrace(shared);
     const long before = w.search->evaluator().distanceQueries();
     motions[i] = trimAndImprove(*w.search, in, *ranked[i]);
     improve_counters[i] = w.search->counters();

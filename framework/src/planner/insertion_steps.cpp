@@ -6,6 +6,10 @@
 #include "narrowgap/collision_world.h"
 
 namespace narrowgap {
+namespace {
+constexpr int kPositionIterations = 50;
+constexpr int kPoseIterations = 200;
+}  // namespace
 
 Eigen::Vector3d projectedShift(const Eigen::Vector3d& epsilon, const Eigen::Vector3d& p_T, const Eigen::Vector3d& p_N) {
   const Eigen::Vector3d n = (p_N - p_T).normalized();
@@ -18,6 +22,9 @@ void configureStep(IkProblem& problem, const HandInfo& hand, const Eigen::Vector
   problem.targets[0].orientation = R_target ? FrameTarget::Orientation::kFull : FrameTarget::Orientation::kNone;
   auto& free = problem.free_joints;
   const auto wrist = std::find(free.begin(), free.end(), hand.wrist_rotation);
+  // A full pose takes solvers more iterations than a position (Ceres: a
+  // median of 11 on a warm-started trace, some far more).
+  problem.max_iterations = R_target ? kPoseIterations : kPositionIterations;
   if (R_target) {
     problem.targets[0].R_W = *R_target;
     if (wrist == free.end()) free.insert(std::upper_bound(free.begin(), free.end(), hand.wrist_rotation), hand.wrist_rotation);
@@ -126,10 +133,28 @@ HandSweep sweepRigidHand(PoseEvaluator& eval, const RigidHand& hand, std::vector
                          const std::function<bool(const Eigen::Vector3d&)>& arrived, double min_step_mm,
                          double lookahead_mm) {
   HandSweep out;
+  out.least_mm = lookahead_mm;
   const double length = (p_NS - p_TS).norm();
   const Eigen::Vector3d u = length > 1e-9 ? Eigen::Vector3d((p_NS - p_TS) / length) : Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_WEF = Eigen::Isometry3d::Identity();
   X_WEF.linear() = R_W;
+  // A coarse pass first, every lookahead: a hand too thick for the opening
+  // penetrates over several of those, and one query that sees only contacts
+  // refuses it. The first contact is then within one coarse step before.
+  for (double s = lookahead_mm; s < length; s += lookahead_mm) {
+    X_WEF.translation() = p_TS + s * u;
+    if (arrived(X_WEF.translation())) break;
+    int part = -1;
+    const ShapeDistance d = rigidHandDistance(eval, hand, X_WEF, poses, 0.0, &part);
+    if (d.distance_mm <= 0.0) {
+      out.travel_mm = s;
+      out.tip_W = X_WEF.translation();
+      out.obstacle = d.obstacle;
+      out.part = part;
+      out.least_mm = d.distance_mm;
+      return out;
+    }
+  }
   for (double s = 0.0;;) {
     X_WEF.translation() = p_TS + s * u;
     out.travel_mm = s;
@@ -137,6 +162,7 @@ HandSweep sweepRigidHand(PoseEvaluator& eval, const RigidHand& hand, std::vector
     // Bounded: a hand farther than the bound from everything may move the bound.
     int part = -1;
     const ShapeDistance d = rigidHandDistance(eval, hand, X_WEF, poses, lookahead_mm, &part);
+    out.least_mm = std::min(out.least_mm, d.distance_mm);
     if (d.distance_mm <= 0.0) {
       out.obstacle = d.obstacle;
       out.part = part;
@@ -176,9 +202,28 @@ StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, cons
 
 DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& motion, double step_mm,
                       double self_contact_mm) {
+  return denseCheck(eval, motion, step_mm, self_contact_mm, DenseCheck{}, 0);
+}
+
+DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& motion, double step_mm,
+                      double self_contact_mm, const DenseCheck& start, std::size_t length) {
   DenseCheck out;
+  length = std::min(length, motion.size());
+  if (start.first_bad < length) {  // bad within the shared start already
+    out = start;
+    out.least_until_mm.resize(out.first_bad);
+    out.least_self_until_mm.resize(out.first_bad);
+    return out;
+  }
+  if (length > 0) {
+    out.least_until_mm.assign(start.least_until_mm.begin(), start.least_until_mm.begin() + static_cast<long>(length));
+    out.least_self_until_mm.assign(start.least_self_until_mm.begin(),
+                                   start.least_self_until_mm.begin() + static_cast<long>(length));
+    out.min_distance_mm = out.least_until_mm.back();
+    out.min_self_distance_mm = out.least_self_until_mm.back();
+  }
   out.first_bad = motion.size();
-  for (std::size_t k = 0; k < motion.size(); ++k) {
+  for (std::size_t k = length; k < motion.size(); ++k) {
     // Bounded by the least distances so far: the least stay exact.
     const StepDistances d =
         stepDistances(eval, k > 0 ? &motion[k - 1] : nullptr, motion[k], step_mm,
@@ -192,6 +237,8 @@ DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& m
     }
     out.min_distance_mm = std::min(out.min_distance_mm, d.obstacle_mm);
     out.min_self_distance_mm = std::min(out.min_self_distance_mm, d.self_mm);
+    out.least_until_mm.push_back(out.min_distance_mm);
+    out.least_self_until_mm.push_back(out.min_self_distance_mm);
   }
   return out;
 }

@@ -49,10 +49,13 @@ struct InsertionOptions {
   // Clearance the aligned hand needs at p_T: it starts the insertion outside the opening.
   double hand_standoff_mm = 5.0;
   // Smallest step of the hand's swept test (conservative advancement).
-  double sweep_min_step_mm = 0.5;
-  // An IK solve whose targets are met this closely counts as reached.
+  double sweep_min_step_mm = 1.0;
+  // An IK solve whose targets are met this closely counts as reached. The
+  // orientation's tolerance is loose: the insertion holds the orientation the
+  // hand actually reached at p_T, not the target's, so a few degrees off in
+  // the approach change nothing but the roll, by that much.
   double reached_tolerance_mm = 1.0;
-  double reached_tolerance_deg = 1.0;
+  double reached_tolerance_deg = 3.0;
   // Without task.gap, how far past p_T toward p_G the fingertip must end.
   double depth_without_gap_mm = 20.0;
   // How many of the best angles are trimmed and improved: max(top_n, this).

@@ -91,13 +91,16 @@ ShapeDistance rigidHandDistance(PoseEvaluator& eval, const RigidHand& hand, cons
 
 // The whole hand's test of a sample: the rigid hand, oriented R_W, translated
 // from p_TS toward p_NS by conservative advancement (a translated shape at
-// distance d may move d), must touch nothing until arrived(fingertip).
+// distance d may move d, at least min_step_mm), must touch nothing until
+// arrived(fingertip). A coarse pass every lookahead_mm goes first and refuses
+// a hand that penetrates there at once (travel_mm is then that place's).
 struct HandSweep {
   bool passed = false;
   double travel_mm = 0.0;  // how far it went before touching (or arriving)
   int obstacle = -1;       // what it touched
   int part = -1;           // which of hand.shapes touched
   Eigen::Vector3d tip_W = Eigen::Vector3d::Zero();  // the fingertip where it stopped
+  double least_mm = 0.0;   // the least distance met on the way, at most the lookahead
 };
 HandSweep sweepRigidHand(PoseEvaluator& eval, const RigidHand& hand, std::vector<Eigen::Isometry3d>& poses,
                          const Eigen::Matrix3d& R_W, const Eigen::Vector3d& p_TS, const Eigen::Vector3d& p_NS,
@@ -116,9 +119,16 @@ struct DenseCheck {
   std::size_t first_bad = 0;
   bool bad_is_self = false;  // the first bad configuration touches the body, not an obstacle
   ShapeDistance contact;     // at first_bad: the shape and obstacle (or the two self shapes)
+  // The least distances over configurations 0..k, for each k < first_bad:
+  // what a check of a motion with the same start resumes from.
+  std::vector<double> least_until_mm, least_self_until_mm;
 };
 DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& motion, double step_mm,
                       double self_contact_mm);
+// The same check of `motion`, whose first `length` configurations are those
+// of the motion `start` was made of: only the rest is checked.
+DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& motion, double step_mm,
+                      double self_contact_mm, const DenseCheck& start, std::size_t length);
 
 // The least obstacle and self distances between qa and qb (qa excluded, qb
 // included; qb alone when qa is null), sampled so that no shape moves more
