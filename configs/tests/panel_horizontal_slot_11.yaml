@@ -1,26 +1,27 @@
 # Test set (issue 11): horizontal slot 11 x 200 mm in a vertical panel: too narrow for any finger.
 #
-# The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm, anthropometry.h):
-# fingers together and rigid, the middle fingertip is the end effector. Middle finger 77 mm long,
-# 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm (little, distal). The
-# finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its cross-section at a given
-# distance behind the middle fingertip (breadth x thickness, smallest round hole, smallest square
-# hole with the row on the diagonal):
+# The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm,
+# anthropometry.h): fingers together and rigid, the middle fingertip is the end effector. Middle
+# finger 77 mm long, 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm
+# (little, distal). The finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its
+# cross-section at a given distance behind the middle fingertip (breadth x thickness, smallest
+# round hole, smallest square hole with the row on the diagonal):
 #     20 mm: 58.4 x 16.0, round 58.5, square 45.9      45 mm: 67.5 x 20.0, round 67.6, square 53.0
 #     25 mm: 62.4 x 16.0, round 62.5, square 48.7      55 mm: 71.7 x 20.1, round 71.7, square 56.4
 #     35 mm: 64.3 x 16.0, round 64.4, square 50.0      65 mm: 73.5 x 20.1, round 73.6, square 57.7
-# The thumb (22 mm thick, adducted along the index) begins 67 mm behind the middle tip: from there the
-# hand is 84-99 mm broad and 22.5-26 mm thick; the palm (88 x 32.9 mm, 99 mm broad with the thumb)
-# from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the elbow.
+# The thumb (22 mm thick, adducted along the index) begins 67 mm behind the middle tip: from there
+# the hand is 84-99 mm broad and 22.5-26 mm thick; the palm (88 x 32.9 mm, 99 mm broad with the
+# thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
+# elbow.
 #
 # Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, its front face at x = 480 and back
 # face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -730..270, z 650..1650),
 # in front of the right shoulder (0, -227, 1436) of the default manikin standing at the origin,
 # facing +x. Goal p_G 45 mm behind the back face (x = 545), 65 mm past the front face,
-# centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable standing. The panel is finite: the
-# 10 mm sphere could go round any edge, but that detour is wrong: a reach round an edge to p_G needs
-# at least 545 mm (shoulder to the top edge at z 1650) + 500 mm (down behind the panel) > 748 mm, and
-# the other edges are farther.
+# centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable
+# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is
+# wrong: a reach round an edge to p_G needs at least 545 mm (shoulder to the top edge at z 1650) +
+# 500 mm (down behind the panel) > 748 mm, and the other edges are farther.
 #
 # Expected verdict: no_plan, with a reason.
 # The 10 mm sphere passes the slot (0.5 mm each side), so a sphere path exists. The hand's thinnest

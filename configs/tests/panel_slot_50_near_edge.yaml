@@ -1,33 +1,34 @@
 # Test set (issue 11): horizontal slot 50 x 200 mm whose end is 30 mm from the panel's edge.
 #
-# The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm, anthropometry.h):
-# fingers together and rigid, the middle fingertip is the end effector. Middle finger 77 mm long,
-# 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm (little, distal). The
-# finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its cross-section at a given
-# distance behind the middle fingertip (breadth x thickness, smallest round hole, smallest square
-# hole with the row on the diagonal):
+# The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm,
+# anthropometry.h): fingers together and rigid, the middle fingertip is the end effector. Middle
+# finger 77 mm long, 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm
+# (little, distal). The finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its
+# cross-section at a given distance behind the middle fingertip (breadth x thickness, smallest
+# round hole, smallest square hole with the row on the diagonal):
 #     20 mm: 58.4 x 16.0, round 58.5, square 45.9      45 mm: 67.5 x 20.0, round 67.6, square 53.0
 #     25 mm: 62.4 x 16.0, round 62.5, square 48.7      55 mm: 71.7 x 20.1, round 71.7, square 56.4
 #     35 mm: 64.3 x 16.0, round 64.4, square 50.0      65 mm: 73.5 x 20.1, round 73.6, square 57.7
-# The thumb (22 mm thick, adducted along the index) begins 67 mm behind the middle tip: from there the
-# hand is 84-99 mm broad and 22.5-26 mm thick; the palm (88 x 32.9 mm, 99 mm broad with the thumb)
-# from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the elbow.
+# The thumb (22 mm thick, adducted along the index) begins 67 mm behind the middle tip: from there
+# the hand is 84-99 mm broad and 22.5-26 mm thick; the palm (88 x 32.9 mm, 99 mm broad with the
+# thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
+# elbow.
 #
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, front face x = 480, back face x = 500,
-# y -360..640, z 650..1650. The slot is y -330..-130, z 1125..1175: its right (-y) end leaves a 30 mm
-# web to the panel's right edge at y = -360. Goal p_G 45 mm behind the back face (x = 545), centred on
-# the slot at (y, z) = (-230, 1150), 65 mm past the front face; 615 mm from the right shoulder
-# (0, -227, 1436), reachable standing. Round the near edge the sphere's detour is short (the goal is
-# 130 mm in from the edge, 45 behind the panel), which is what this case is about: the opening, not
-# the edge, is the way in.
+# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, front face x = 480, back face x =
+# 500, y -360..640, z 650..1650. The slot is y -330..-130, z 1125..1175: its right (-y) end leaves
+# a 30 mm web to the panel's right edge at y = -360. Goal p_G 45 mm behind the back face (x = 545),
+# centred on the slot at (y, z) = (-230, 1150), 65 mm past the front face; 615 mm from the right
+# shoulder (0, -227, 1436), reachable standing. Round the near edge the sphere's detour is short
+# (the goal is 130 mm in from the edge, 45 behind the panel), which is what this case is about: the
+# opening, not the edge, is the way in.
 #
 # Expected verdict: success.
 # As for panel_horizontal_slot_45/60: with the fingertip 65 mm past the front face the panel holds
 # the fingers 45-65 mm behind the tip, 20.1 mm thick, 73.5 mm broad; in the 50 mm slot they have
-# 15 mm each side, their breadth along its 200 mm; palm down or up. The thumb and palm (32.9 mm thick,
-# 99 broad with the thumb) fit too if the tip goes deeper, to the gap box's 60 mm behind the back
-# face. The 30 mm web is beside the slot's end, 100 mm from its middle: it is not in the hand's way.
-# task.gap: the slot's outline, 30 to 60 mm behind the back face.
+# 15 mm each side, their breadth along its 200 mm; palm down or up. The thumb and palm (32.9 mm
+# thick, 99 broad with the thumb) fit too if the tip goes deeper, to the gap box's 60 mm behind the
+# back face. The 30 mm web is beside the slot's end, 100 mm from its middle: it is not in the
+# hand's way. task.gap: the slot's outline, 30 to 60 mm behind the back face.
 study: panel_slot_50_near_edge
 description: "Right hand through a 50 mm horizontal slot whose end is 30 mm from the panel's edge"
 

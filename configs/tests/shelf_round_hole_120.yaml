@@ -1,17 +1,18 @@
 # Test set (issue 11): 120 mm round hole down through the shelf.
 #
-# The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm, anthropometry.h):
-# fingers together and rigid, the middle fingertip is the end effector. Middle finger 77 mm long,
-# 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm (little, distal). The
-# finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its cross-section at a given
-# distance behind the middle fingertip (breadth x thickness, smallest round hole, smallest square
-# hole with the row on the diagonal):
+# The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm,
+# anthropometry.h): fingers together and rigid, the middle fingertip is the end effector. Middle
+# finger 77 mm long, 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm
+# (little, distal). The finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its
+# cross-section at a given distance behind the middle fingertip (breadth x thickness, smallest
+# round hole, smallest square hole with the row on the diagonal):
 #     20 mm: 58.4 x 16.0, round 58.5, square 45.9      45 mm: 67.5 x 20.0, round 67.6, square 53.0
 #     25 mm: 62.4 x 16.0, round 62.5, square 48.7      55 mm: 71.7 x 20.1, round 71.7, square 56.4
 #     35 mm: 64.3 x 16.0, round 64.4, square 50.0      65 mm: 73.5 x 20.1, round 73.6, square 57.7
-# The thumb (22 mm thick, adducted along the index) begins 67 mm behind the middle tip: from there the
-# hand is 84-99 mm broad and 22.5-26 mm thick; the palm (88 x 32.9 mm, 99 mm broad with the thumb)
-# from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the elbow.
+# The thumb (22 mm thick, adducted along the index) begins 67 mm behind the middle tip: from there
+# the hand is 84-99 mm broad and 22.5-26 mm thick; the palm (88 x 32.9 mm, 99 mm broad with the
+# thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
+# elbow.
 #
 # Scene: a horizontal shelf (machine table top), 600 x 800 x 20 mm, top at z = 1000, underside at
 # 980, x 320..920, y -630..170, with an apron 300 mm deep under its front edge (x 320..340,
@@ -20,19 +21,20 @@
 # on the opening's axis; the hand reaches down through the shelf, its wrist then about 193 mm above
 # p_G at (420, -230, 1128): about 520 mm from the shoulder (upper arm + forearm 555 mm),
 # reachable standing or leaning a little. The sphere can go round the apron and under the shelf (a
-# path about as short as the one through the opening), but the hand cannot: the apron's bottom edge is 756 mm below the shoulder (arm 748 mm),
-# and from the shelf's side edges (y -630 and 170) p_G is 400 mm in, under a 20 mm plate.
-# The hole is a 64-sided polygon circumscribed about the circle (never narrower than 120 mm), in a
-# 200 mm square tile (configs/tests/meshes/round_hole_tile_120.stl, configs/tests/tools/make_test_meshes.py);
-# boxes make the rest of the plate.
+# path about as short as the one through the opening), but the hand cannot: the apron's bottom edge
+# is 756 mm below the shoulder (arm 748 mm), and from the shelf's side edges (y -630 and 170) p_G
+# is 400 mm in, under a 20 mm plate. The hole is a 64-sided polygon circumscribed about the circle
+# (never narrower than 120 mm), in a 200 mm square tile
+# (configs/tests/meshes/round_hole_tile_120.stl, configs/tests/tools/make_test_meshes.py); boxes
+# make the rest of the plate.
 #
 # Expected verdict: success.
 # With the middle fingertip 65 mm past the top, the plate's 20 mm thickness holds the fingers
 # 45-65 mm behind the tip: smallest round hole 67.6-73.6 mm, so 23 mm clear each side of the 120 mm
 # hole. If the tip goes to the gap box's deepest (60 mm past the underside, 80 past the top), the
-# thumb and the palm's front enter: 96.7 mm, still 11.6 mm clear each side; the whole palm needs 99.4
-# mm, the wrist 48 mm. Any wrist angle fits (the hole is round) and the hand may tilt some 15 degrees.
-# task.gap: the hole's outline, 30 to 60 mm past the underside.
+# thumb and the palm's front enter: 96.7 mm, still 11.6 mm clear each side; the whole palm needs
+# 99.4 mm, the wrist 48 mm. Any wrist angle fits (the hole is round) and the hand may tilt some 15
+# degrees. task.gap: the hole's outline, 30 to 60 mm past the underside.
 study: shelf_round_hole_120
 description: "Right hand down through the shelf by a 120 mm round hole"
 

@@ -145,8 +145,8 @@ PANEL_FACTS = """\
 # face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -730..270, z 650..1650),
 # in front of the right shoulder (0, -227, 1436) of the default manikin standing at the origin,
 # facing +x. Goal p_G {goal_note},
-# centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable standing. The panel is finite: the
-# 10 mm sphere could go round any edge, but that detour is wrong: a reach round an edge to p_G needs
+# centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable
+# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is wrong: a reach round an edge to p_G needs
 # at least 545 mm (shoulder to the top edge at z 1650) + 500 mm (down behind the panel) > 748 mm, and
 # the other edges are farther.
 """
@@ -164,7 +164,27 @@ SHELF_FACTS = """\
 """
 
 
+def reflow(header, width=100):
+    """Breaks comment lines longer than width, carrying the rest into the next line of the paragraph."""
+    lines = header.rstrip("\n").split("\n")
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        if len(line) > width and line.startswith("# "):
+            cut = line.rfind(" ", 0, width)
+            head, rest = line[:cut], line[cut + 1:]
+            lines[i] = head
+            nxt = lines[i + 1] if i + 1 < len(lines) else ""
+            if nxt.startswith("# ") and not nxt.startswith("#  "):
+                lines[i + 1] = "# " + rest + " " + nxt[2:]
+            else:
+                lines.insert(i + 1, "# " + rest)
+        i += 1
+    return "\n".join(lines) + "\n"
+
+
 def write_study(name, description, header, obstacles, goal, gap_center, gap_size):
+    header = reflow(header)
     lines = [header.rstrip("\n"), f"study: {name}", f'description: "{description}"', "",
              "scene:", "  obstacles:"]
     text = "\n".join(lines) + "\n" + "".join(o for o in obstacles if o)
@@ -233,8 +253,8 @@ def cases():
             name = f"panel_{orient}_slot_{w}"
             ly, lz = (200, w) if orient == "horizontal" else (w, 200)
             margin = (w - 20.1) / 2
-            palm = ("the palm down or up (a wrist rotation near +-90 degrees, or the shoulder's rotation)"
-                    if orient == "horizontal" else "the palm vertical, as the hanging hand holds it (theta near 0)")
+            palm = ("palm down or up: wrist rotation near +-90 degrees,\n# or the shoulder's rotation"
+                    if orient == "horizontal" else "palm vertical, as the hanging hand\n# holds it: theta near 0")
             header = f"""\
 # Test set (issue 11): {orient} slot {w} x 200 mm {'(height x length)' if orient == 'horizontal' else '(width x height)'} \
 in a vertical panel.
@@ -249,7 +269,7 @@ in a vertical panel.
 # 60 mm behind the back face (80 past the front): the thumb and the palm's front then enter too, at most
 # 32.9 mm thick and 99 mm broad{', which still fit (1 mm each side at the palm)' if w == 35 else ', which still fit'}.
 # The fingers may tilt in the slot: a 20.1 mm row crossing a 20 mm thick {w} mm slot at angle a needs
-# 20.1 / cos a + 20 sin a <= {w}, so a up to about {30 if w == 35 else 45 if w == 45 else 60} degrees.
+# 20.1 / cos a + 20 tan a <= {w}, so a up to about {30 if w == 35 else 40 if w == 45 else 50} degrees.
 # task.gap: the slot's outline, 30 to 60 mm behind the back face.
 """
             goal = panel_goal(45)
