@@ -14,20 +14,22 @@
 # thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
 # elbow.
 #
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, its front face at x = 480 and back
-# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -730..270, z 650..1650),
+# Scene: a machine-guard panel, 1400 x 1400 x 20 mm, vertical, its front face at x = 480 and back
+# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -930..470, z 450..1850),
 # in front of the right shoulder (0, -227, 1436) of the default manikin standing at the origin,
 # facing +x. Goal p_G 45 mm behind the back face (x = 545), 65 mm past the front face,
 # centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable
-# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is
-# wrong: a reach round an edge to p_G needs at least 545 mm (shoulder to the top edge at z 1650) +
-# 500 mm (down behind the panel) > 748 mm, and the other edges are farther.
+# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is wrong
+# whatever the posture: an arm reaching round an edge crosses the panel's plane outside its outline,
+# at least 700 mm from p_G, and the chain shoulder-to-fingertip is 748 mm long, so the shoulder
+# itself would have to be within 48 mm of that edge, in the panel's plane; no lean or crouch does
+# it.
 #
 # Expected verdict: no_plan, with a reason.
 # The 10 mm sphere passes the slot (0.5 mm each side), so a sphere path exists. The hand's thinnest
 # part is the little finger's distal segment, 13.6 mm; the middle fingertip (the end effector) is
 # 16.0 mm thick: its 8 mm tip sphere enters an 11 mm slot only 2.2 mm. p_G is 65 mm past the front
-# face, and no route round the 1000 mm panel reaches it. An adult's fingertip is thicker than 11 mm
+# face, and no route round the 1400 mm panel reaches it. An adult's fingertip is thicker than 11 mm
 # (ISO 13857 Table 4: slots of 10-12 mm admit only the fingertip, 100 mm deep or less, and only with
 # a thinner finger than this model's). So no plan exists; the planner must say so and why.
 # task.gap: the slot's outline, 30 to 60 mm behind the back face.
@@ -38,20 +40,20 @@ scene:
   obstacles:
     - name: panel_low
       shape: box
-      size: [20, 1000, 494.5]
-      pose: {position: [490, -230, 897.25]}
+      size: [20, 1400, 694.5]
+      pose: {position: [490, -230, 797.25]}
     - name: panel_high
       shape: box
-      size: [20, 1000, 494.5]
-      pose: {position: [490, -230, 1402.75]}
+      size: [20, 1400, 694.5]
+      pose: {position: [490, -230, 1502.75]}
     - name: panel_side_a
       shape: box
-      size: [20, 400, 11]
-      pose: {position: [490, -530, 1150]}
+      size: [20, 600, 11]
+      pose: {position: [490, -630, 1150]}
     - name: panel_side_b
       shape: box
-      size: [20, 400, 11]
-      pose: {position: [490, 70, 1150]}
+      size: [20, 600, 11]
+      pose: {position: [490, 170, 1150]}
 
 manikin:
   model: default

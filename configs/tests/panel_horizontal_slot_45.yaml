@@ -14,14 +14,16 @@
 # thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
 # elbow.
 #
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, its front face at x = 480 and back
-# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -730..270, z 650..1650),
+# Scene: a machine-guard panel, 1400 x 1400 x 20 mm, vertical, its front face at x = 480 and back
+# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -930..470, z 450..1850),
 # in front of the right shoulder (0, -227, 1436) of the default manikin standing at the origin,
 # facing +x. Goal p_G 45 mm behind the back face (x = 545), 65 mm past the front face,
 # centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable
-# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is
-# wrong: a reach round an edge to p_G needs at least 545 mm (shoulder to the top edge at z 1650) +
-# 500 mm (down behind the panel) > 748 mm, and the other edges are farther.
+# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is wrong
+# whatever the posture: an arm reaching round an edge crosses the panel's plane outside its outline,
+# at least 700 mm from p_G, and the chain shoulder-to-fingertip is 748 mm long, so the shoulder
+# itself would have to be within 48 mm of that edge, in the panel's plane; no lean or crouch does
+# it.
 #
 # Expected verdict: success.
 # Which part of the hand must pass: with the middle fingertip 65 mm past the front face, the panel's
@@ -35,26 +37,26 @@
 # 20.1 / cos a + 20 tan a <= 45, so a up to about 40 degrees.
 # task.gap: the slot's outline, 30 to 60 mm behind the back face.
 study: panel_horizontal_slot_45
-description: "Right hand through a 45 mm horizontal slot in a 1000 x 1000 mm guard panel"
+description: "Right hand through a 45 mm horizontal slot in a 1400 x 1400 mm guard panel"
 
 scene:
   obstacles:
     - name: panel_low
       shape: box
-      size: [20, 1000, 477.5]
-      pose: {position: [490, -230, 888.75]}
+      size: [20, 1400, 677.5]
+      pose: {position: [490, -230, 788.75]}
     - name: panel_high
       shape: box
-      size: [20, 1000, 477.5]
-      pose: {position: [490, -230, 1411.25]}
+      size: [20, 1400, 677.5]
+      pose: {position: [490, -230, 1511.25]}
     - name: panel_side_a
       shape: box
-      size: [20, 400, 45]
-      pose: {position: [490, -530, 1150]}
+      size: [20, 600, 45]
+      pose: {position: [490, -630, 1150]}
     - name: panel_side_b
       shape: box
-      size: [20, 400, 45]
-      pose: {position: [490, 70, 1150]}
+      size: [20, 600, 45]
+      pose: {position: [490, 170, 1150]}
 
 manikin:
   model: default

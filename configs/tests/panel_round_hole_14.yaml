@@ -14,23 +14,24 @@
 # thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
 # elbow.
 #
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, its front face at x = 480 and back
-# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -730..270, z 650..1650),
+# Scene: a machine-guard panel, 1400 x 1400 x 20 mm, vertical, its front face at x = 480 and back
+# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -930..470, z 450..1850),
 # in front of the right shoulder (0, -227, 1436) of the default manikin standing at the origin,
 # facing +x. Goal p_G 45 mm behind the back face (x = 545), 65 mm past the front face,
 # centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable
-# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is
-# wrong: a reach round an edge to p_G needs at least 545 mm (shoulder to the top edge at z 1650) +
-# 500 mm (down behind the panel) > 748 mm, and the other edges are farther.
-# The hole is a 32-sided polygon circumscribed about the circle (corners at 7.03 mm from the axis),
-# in a 94 mm square tile (configs/tests/meshes/round_hole_tile_14.stl); boxes make the rest.
+# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is wrong
+# whatever the posture: an arm reaching round an edge crosses the panel's plane outside its outline,
+# at least 700 mm from p_G, and the chain shoulder-to-fingertip is 748 mm long, so the shoulder
+# itself would have to be within 48 mm of that edge, in the panel's plane; no lean or crouch does
+# it. The hole is a 32-sided polygon circumscribed about the circle (corners at 7.03 mm from the
+# axis), in a 94 mm square tile (configs/tests/meshes/round_hole_tile_14.stl); boxes make the rest.
 #
 # Expected verdict: no_plan, with a reason.
 # The 10 mm sphere passes the hole (2 mm clear), so a sphere path exists. The middle fingertip (the
 # end effector) is 16.0 mm thick: its 8 mm tip sphere enters a 14 mm hole 4.1 mm, then stops (the
 # index is 15.5, the little finger's tip 13.6 but it is 19 mm shorter than the middle finger, and
 # the finger row is 45.7 mm broad 10 mm behind the middle tip). p_G is 65 mm past the front face,
-# and no route round the 1000 mm panel reaches it. So no plan exists; the planner must say so and
+# and no route round the 1400 mm panel reaches it. So no plan exists; the planner must say so and
 # why. task.gap: the hole's outline, 30 to 60 mm behind the back face.
 study: panel_round_hole_14
 description: "Right hand to a point behind a 14 mm round hole in a guard panel (too small)"
@@ -43,20 +44,20 @@ scene:
       pose: {position: [490, -230, 1150], rpy: [0, 90, 0]}
     - name: panel_low
       shape: box
-      size: [20, 1000, 454]
-      pose: {position: [490, -230, 877]}
+      size: [20, 1400, 654]
+      pose: {position: [490, -230, 777]}
     - name: panel_high
       shape: box
-      size: [20, 1000, 454]
-      pose: {position: [490, -230, 1423]}
+      size: [20, 1400, 654]
+      pose: {position: [490, -230, 1523]}
     - name: panel_side_a
       shape: box
-      size: [20, 454, 92]
-      pose: {position: [490, -503, 1150]}
+      size: [20, 654, 92]
+      pose: {position: [490, -603, 1150]}
     - name: panel_side_b
       shape: box
-      size: [20, 454, 92]
-      pose: {position: [490, 43, 1150]}
+      size: [20, 654, 92]
+      pose: {position: [490, 143, 1150]}
 
 manikin:
   model: default

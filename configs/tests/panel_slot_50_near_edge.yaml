@@ -14,8 +14,8 @@
 # thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
 # elbow.
 #
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, front face x = 480, back face x =
-# 500, y -360..640, z 650..1650. The slot is y -330..-130, z 1125..1175: its right (-y) end leaves
+# Scene: a machine-guard panel, 1400 x 1400 x 20 mm, vertical, front face x = 480, back face x =
+# 500, y -360..1040, z 450..1850. The slot is y -330..-130, z 1125..1175: its right (-y) end leaves
 # a 30 mm web to the panel's right edge at y = -360. Goal p_G 45 mm behind the back face (x = 545),
 # centred on the slot at (y, z) = (-230, 1150), 65 mm past the front face; 615 mm from the right
 # shoulder (0, -227, 1436), reachable standing. Round the near edge the sphere's detour is short
@@ -36,20 +36,20 @@ scene:
   obstacles:
     - name: panel_low
       shape: box
-      size: [20, 1000, 475]
-      pose: {position: [490, 140, 887.5]}
+      size: [20, 1400, 675]
+      pose: {position: [490, 340, 787.5]}
     - name: panel_high
       shape: box
-      size: [20, 1000, 475]
-      pose: {position: [490, 140, 1412.5]}
+      size: [20, 1400, 675]
+      pose: {position: [490, 340, 1512.5]}
     - name: panel_side_a
       shape: box
       size: [20, 30, 50]
       pose: {position: [490, -345, 1150]}
     - name: panel_side_b
       shape: box
-      size: [20, 770, 50]
-      pose: {position: [490, 255, 1150]}
+      size: [20, 1170, 50]
+      pose: {position: [490, 455, 1150]}
 
 manikin:
   model: default

@@ -14,15 +14,16 @@
 # thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
 # elbow.
 #
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, its front face at x = 480 and back
-# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -730..270, z 650..1650),
+# Scene: a machine-guard panel, 1400 x 1400 x 20 mm, vertical, its front face at x = 480 and back
+# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -930..470, z 450..1850),
 # in front of the right shoulder (0, -227, 1436) of the default manikin standing at the origin,
 # facing +x. Goal p_G 45 mm behind the back face (x = 545), 65 mm past the front face,
 # centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable
-# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is
-# wrong: a reach round an edge to p_G needs at least 545 mm (shoulder to the top edge at z 1650) +
-# 500 mm (down behind the panel) > 748 mm, and the other edges are farther.
-# The square hole is the space between four boxes.
+# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is wrong
+# whatever the posture: an arm reaching round an edge crosses the panel's plane outside its outline,
+# at least 700 mm from p_G, and the chain shoulder-to-fingertip is 748 mm long, so the shoulder
+# itself would have to be within 48 mm of that edge, in the panel's plane; no lean or crouch does
+# it. The square hole is the space between four boxes.
 #
 # Expected verdict: success.
 # With the middle fingertip 65 mm past the front face, the plate holds the fingers 45-65 mm behind
@@ -38,20 +39,20 @@ scene:
   obstacles:
     - name: panel_low
       shape: box
-      size: [20, 1000, 440]
-      pose: {position: [490, -230, 870]}
+      size: [20, 1400, 640]
+      pose: {position: [490, -230, 770]}
     - name: panel_high
       shape: box
-      size: [20, 1000, 440]
-      pose: {position: [490, -230, 1430]}
+      size: [20, 1400, 640]
+      pose: {position: [490, -230, 1530]}
     - name: panel_side_a
       shape: box
-      size: [20, 440, 120]
-      pose: {position: [490, -510, 1150]}
+      size: [20, 640, 120]
+      pose: {position: [490, -610, 1150]}
     - name: panel_side_b
       shape: box
-      size: [20, 440, 120]
-      pose: {position: [490, 50, 1150]}
+      size: [20, 640, 120]
+      pose: {position: [490, 150, 1150]}
 
 manikin:
   model: default

@@ -14,19 +14,19 @@
 # thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
 # elbow.
 #
-# Scene: a horizontal shelf (machine table top), 600 x 800 x 20 mm, top at z = 1000, underside at
-# 980, x 320..920, y -630..170, with an apron 300 mm deep under its front edge (x 320..340,
-# z 680..980). The opening is centred at (x, y) = (420, -230), in front of and below the right
-# shoulder (0, -227, 1436). Goal p_G 45 mm below the underside (z = 935), 65 mm below the top,
-# on the opening's axis; the hand reaches down through the shelf, its wrist then about 193 mm above
-# p_G at (420, -230, 1128): about 520 mm from the shoulder (upper arm + forearm 555 mm),
-# reachable standing or leaning a little. The sphere can go round the apron and under the shelf (a
-# path about as short as the one through the opening), but the hand cannot: the apron's bottom edge
-# is 756 mm below the shoulder (arm 748 mm), and from the shelf's side edges (y -630 and 170) p_G
-# is 400 mm in, under a 20 mm plate. The hole is a 64-sided polygon circumscribed about the circle
-# (never narrower than 60 mm), in a 140 mm square tile
-# (configs/tests/meshes/round_hole_tile_60.stl, configs/tests/tools/make_test_meshes.py); boxes
-# make the rest of the plate.
+# Scene: a horizontal shelf, the top of a machine cabinet, 600 x 800 x 20 mm, top at z = 1000,
+# underside at 980, x 320..920, y -630..170; 20 mm skirts on all four sides from the top down to
+# z = 150, a 150 mm toe gap under them. The opening is centred at (x, y) = (420, -230), in front of
+# and below the right shoulder (0, -227, 1436). Goal p_G 45 mm below the underside (z = 935), 65 mm
+# below the top, on the opening's axis; the hand reaches down through the shelf, its wrist then
+# about 193 mm above p_G at (420, -230, 1128): about 520 mm from the shoulder (upper arm + forearm
+# 555 mm), reachable standing or leaning a little. The cabinet is finite: the 10 mm sphere could go
+# under a skirt through the toe gap and up inside, but that detour is wrong whatever the posture:
+# every point of the toe gap is at least 785 mm from p_G, more than the whole arm (748 mm, shoulder
+# to fingertip).
+# The hole is a 64-sided polygon circumscribed about the circle (never narrower than 60 mm), in a
+# 140 mm square tile (configs/tests/meshes/round_hole_tile_60.stl,
+# configs/tests/tools/make_test_meshes.py); boxes make the rest of the plate.
 #
 # Expected verdict: no_plan, because of the hand model (read this before trusting it).
 # With the middle fingertip 65 mm past the top, the plate's 20 mm thickness would hold the
@@ -65,10 +65,22 @@ scene:
       shape: box
       size: [431, 138, 20]
       pose: {position: [704.5, -230, 990]}
-    - name: shelf_apron  # x 320..340, z 680..980: blocks a reach under the front edge
+    - name: cabinet_front  # x 320..340, z 150..980
       shape: box
-      size: [20, 800, 300]
-      pose: {position: [330, -230, 830]}
+      size: [20, 800, 830]
+      pose: {position: [330, -230, 565]}
+    - name: cabinet_back  # x 900..920, z 150..980
+      shape: box
+      size: [20, 800, 830]
+      pose: {position: [910, -230, 565]}
+    - name: cabinet_side_right  # y -630..-610, z 150..980
+      shape: box
+      size: [560, 20, 830]
+      pose: {position: [620, -620, 565]}
+    - name: cabinet_side_left  # y 150..170, z 150..980
+      shape: box
+      size: [560, 20, 830]
+      pose: {position: [620, 160, 565]}
 
 manikin:
   model: default

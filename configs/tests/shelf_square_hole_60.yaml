@@ -14,16 +14,17 @@
 # thumb) from 77 mm; the wrist 193 mm behind the tip, the forearm 48 mm thick there, 75 mm near the
 # elbow.
 #
-# Scene: a horizontal shelf (machine table top), 600 x 800 x 20 mm, top at z = 1000, underside at
-# 980, x 320..920, y -630..170, with an apron 300 mm deep under its front edge (x 320..340,
-# z 680..980). The opening is centred at (x, y) = (420, -230), in front of and below the right
-# shoulder (0, -227, 1436). Goal p_G 25 mm below the underside (z = 955), 45 mm below the top,
-# on the opening's axis; the hand reaches down through the shelf, its wrist then about 193 mm above
-# p_G at (420, -230, 1148): about 520 mm from the shoulder (upper arm + forearm 555 mm),
-# reachable standing or leaning a little. The sphere can go round the apron and under the shelf (a
-# path about as short as the one through the opening), but the hand cannot: the apron's bottom edge
-# is 756 mm below the shoulder (arm 748 mm), and from the shelf's side edges (y -630 and 170) p_G
-# is 400 mm in, under a 20 mm plate. The square hole is the space between four boxes.
+# Scene: a horizontal shelf, the top of a machine cabinet, 600 x 800 x 20 mm, top at z = 1000,
+# underside at 980, x 320..920, y -630..170; 20 mm skirts on all four sides from the top down to
+# z = 150, a 150 mm toe gap under them. The opening is centred at (x, y) = (420, -230), in front of
+# and below the right shoulder (0, -227, 1436). Goal p_G 25 mm below the underside (z = 955), 45 mm
+# below the top, on the opening's axis; the hand reaches down through the shelf, its wrist then
+# about 193 mm above p_G at (420, -230, 1148): about 520 mm from the shoulder (upper arm + forearm
+# 555 mm), reachable standing or leaning a little. The cabinet is finite: the 10 mm sphere could go
+# under a skirt through the toe gap and up inside, but that detour is wrong whatever the posture:
+# every point of the toe gap is at least 785 mm from p_G, more than the whole arm (748 mm, shoulder
+# to fingertip).
+# The square hole is the space between four boxes.
 #
 # Expected verdict: success (tight: the fingers must lie on the hole's diagonal).
 # p_G is only 25 mm past the underside here (the other holes: 45 mm), chosen from the geometry
@@ -56,10 +57,22 @@ scene:
       shape: box
       size: [470, 60, 20]
       pose: {position: [685, -230, 990]}
-    - name: shelf_apron  # x 320..340, z 680..980: blocks a reach under the front edge
+    - name: cabinet_front  # x 320..340, z 150..980
       shape: box
-      size: [20, 800, 300]
-      pose: {position: [330, -230, 830]}
+      size: [20, 800, 830]
+      pose: {position: [330, -230, 565]}
+    - name: cabinet_back  # x 900..920, z 150..980
+      shape: box
+      size: [20, 800, 830]
+      pose: {position: [910, -230, 565]}
+    - name: cabinet_side_right  # y -630..-610, z 150..980
+      shape: box
+      size: [560, 20, 830]
+      pose: {position: [620, -620, 565]}
+    - name: cabinet_side_left  # y 150..170, z 150..980
+      shape: box
+      size: [560, 20, 830]
+      pose: {position: [620, 160, 565]}
 
 manikin:
   model: default

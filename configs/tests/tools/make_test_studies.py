@@ -25,19 +25,20 @@ T = 20.0                      # panel and shelf thickness
 OVERLAP = 1.0                 # boxes reach this far into a round-hole tile's border
 TILE_WEB = 40.0               # make_test_meshes.py: tile side = D + 2 * TILE_WEB
 
-# Vertical panel: front face x = 480, back face x = 500; 1000 x 1000 mm, centred on the opening
+# Vertical panel: front face x = 480, back face x = 500; 1400 x 1400 mm, centred on the opening
 # at (y, z) = (-230, 1150), in front of the right shoulder (0, -227, 1436).
 PANEL_X0, PANEL_X1 = 480.0, 500.0
 PANEL_Y, PANEL_Z = -230.0, 1150.0
-PANEL_HALF = 500.0
+PANEL_HALF = 700.0
 
 # Shelf: top z = 1000, bottom z = 980; x 320..920 (600 deep), y -630..170 (800 wide); the opening
-# centred at (x, y) = (420, -230); an apron 300 mm deep under its front edge, x 320..340.
+# centred at (x, y) = (420, -230). It is the top of a machine cabinet: 20 mm skirts on all four
+# sides down to z = 150 (a toe gap of 150 mm under them).
 SHELF_Z0, SHELF_Z1 = 980.0, 1000.0
 SHELF_X0, SHELF_X1 = 320.0, 920.0
 SHELF_Y0, SHELF_Y1 = -630.0, 170.0
 SHELF_X, SHELF_Y = 420.0, -230.0
-APRON_X0, APRON_X1, APRON_Z0 = 320.0, 340.0, 680.0
+SKIRT_Z0 = 150.0
 
 
 def num(v):
@@ -120,8 +121,12 @@ def shelf_obstacles(opening):
         _, lx, ly = opening
         hole = (SHELF_X - lx / 2, SHELF_X + lx / 2, SHELF_Y - ly / 2, SHELF_Y + ly / 2)
     pieces = out + frame_boxes("shelf", shelf_plane, region, hole)
-    pieces.append(box("shelf_apron", (APRON_X0, SHELF_Y0, APRON_Z0), (APRON_X1, SHELF_Y1, SHELF_Z0),
-                      "x 320..340, z 680..980: blocks a reach under the front edge"))
+    skirts = [("cabinet_front", (SHELF_X0, SHELF_Y0), (SHELF_X0 + T, SHELF_Y1), "x 320..340"),
+              ("cabinet_back", (SHELF_X1 - T, SHELF_Y0), (SHELF_X1, SHELF_Y1), "x 900..920"),
+              ("cabinet_side_right", (SHELF_X0 + T, SHELF_Y0), (SHELF_X1 - T, SHELF_Y0 + T), "y -630..-610"),
+              ("cabinet_side_left", (SHELF_X0 + T, SHELF_Y1 - T), (SHELF_X1 - T, SHELF_Y1), "y 150..170")]
+    for skirt, (x0, y0), (x1, y1), note in skirts:
+        pieces.append(box(skirt, (x0, y0, SKIRT_Z0), (x1, y1, SHELF_Z0), f"{note}, z 150..980"))
     return pieces
 
 
@@ -141,26 +146,28 @@ HAND_FACTS = """\
 """
 
 PANEL_FACTS = """\
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, its front face at x = 480 and back
-# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -730..270, z 650..1650),
+# Scene: a machine-guard panel, 1400 x 1400 x 20 mm, vertical, its front face at x = 480 and back
+# face at x = 500, centred on the opening at (y, z) = (-230, 1150) (panel y -930..470, z 450..1850),
 # in front of the right shoulder (0, -227, 1436) of the default manikin standing at the origin,
 # facing +x. Goal p_G {goal_note},
 # centred on the opening; the shoulder-to-goal distance is about 615 mm (arm 748 mm), reachable
-# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is wrong: a reach round an edge to p_G needs
-# at least 545 mm (shoulder to the top edge at z 1650) + 500 mm (down behind the panel) > 748 mm, and
-# the other edges are farther.
+# standing. The panel is finite: the 10 mm sphere could go round any edge, but that detour is wrong
+# whatever the posture: an arm reaching round an edge crosses the panel's plane outside its outline,
+# at least 700 mm from p_G, and the chain shoulder-to-fingertip is 748 mm long, so the shoulder
+# itself would have to be within 48 mm of that edge, in the panel's plane; no lean or crouch does it.
 """
 
 SHELF_FACTS = """\
-# Scene: a horizontal shelf (machine table top), 600 x 800 x 20 mm, top at z = 1000, underside at
-# 980, x 320..920, y -630..170, with an apron 300 mm deep under its front edge (x 320..340,
-# z 680..980). The opening is centred at (x, y) = (420, -230), in front of and below the right
+# Scene: a horizontal shelf, the top of a machine cabinet, 600 x 800 x 20 mm, top at z = 1000,
+# underside at 980, x 320..920, y -630..170; 20 mm skirts on all four sides from the top down to
+# z = 150, a 150 mm toe gap under them. The opening is centred at (x, y) = (420, -230), in front of and below the right
 # shoulder (0, -227, 1436). Goal p_G {goal_note},
 # on the opening's axis; the hand reaches down through the shelf, its wrist then about 193 mm above
 # p_G at (420, -230, {wrist_z}): about 520 mm from the shoulder (upper arm + forearm 555 mm),
-# reachable standing or leaning a little. The sphere can go round the apron and under the shelf (a
-# path about as short as the one through the opening), but the hand cannot: the apron's bottom edge is 756 mm below the shoulder (arm 748 mm),
-# and from the shelf's side edges (y -630 and 170) p_G is 400 mm in, under a 20 mm plate.
+# reachable standing or leaning a little. The cabinet is finite: the 10 mm sphere could go under a
+# skirt through the toe gap and up inside, but that detour is wrong whatever the posture: every point
+# of the toe gap is at least 785 mm from p_G, more than the whole arm (748 mm, shoulder to
+# fingertip).
 """
 
 
@@ -274,7 +281,7 @@ in a vertical panel.
 """
             goal = panel_goal(45)
             c, s = panel_gap(30, 60, ly, lz)
-            text = write_study(name, f"Right hand through a {w} mm {orient} slot in a 1000 x 1000 mm guard panel",
+            text = write_study(name, f"Right hand through a {w} mm {orient} slot in a 1400 x 1400 mm guard panel",
                                header, panel_obstacles(("rect", ly, lz)), goal, c, s)
             out.append((name, text, "success",
                         f"fingers 20.1 mm thick, {margin:.1f} mm clear each side in the {w} mm slot; even the "
@@ -282,13 +289,13 @@ in a vertical panel.
 
     # --- slot near the panel's edge ----------------------------------------------------------------------
     name = "panel_slot_50_near_edge"
-    region = (PANEL_Y - 100 - 30, PANEL_Y - 100 - 30 + 1000, PANEL_Z - PANEL_HALF, PANEL_Z + PANEL_HALF)
+    region = (PANEL_Y - 100 - 30, PANEL_Y - 100 - 30 + 2 * PANEL_HALF, PANEL_Z - PANEL_HALF, PANEL_Z + PANEL_HALF)
     header = f"""\
 # Test set (issue 11): horizontal slot 50 x 200 mm whose end is 30 mm from the panel's edge.
 #
 {HAND_FACTS}#
-# Scene: a machine-guard panel, 1000 x 1000 x 20 mm, vertical, front face x = 480, back face x = 500,
-# y -360..640, z 650..1650. The slot is y -330..-130, z 1125..1175: its right (-y) end leaves a 30 mm
+# Scene: a machine-guard panel, 1400 x 1400 x 20 mm, vertical, front face x = 480, back face x = 500,
+# y -360..1040, z 450..1850. The slot is y -330..-130, z 1125..1175: its right (-y) end leaves a 30 mm
 # web to the panel's right edge at y = -360. Goal p_G 45 mm behind the back face (x = 545), centred on
 # the slot at (y, z) = (-230, 1150), 65 mm past the front face; 615 mm from the right shoulder
 # (0, -227, 1436), reachable standing. Round the near edge the sphere's detour is short (the goal is
@@ -409,7 +416,7 @@ in a vertical panel.
 # The 10 mm sphere passes the slot (0.5 mm each side), so a sphere path exists. The hand's thinnest
 # part is the little finger's distal segment, 13.6 mm; the middle fingertip (the end effector) is
 # 16.0 mm thick: its 8 mm tip sphere enters an 11 mm slot only 2.2 mm. p_G is 65 mm past the front
-# face, and no route round the 1000 mm panel reaches it. An adult's fingertip is thicker than 11 mm
+# face, and no route round the 1400 mm panel reaches it. An adult's fingertip is thicker than 11 mm
 # (ISO 13857 Table 4: slots of 10-12 mm admit only the fingertip, 100 mm deep or less, and only with
 # a thinner finger than this model's). So no plan exists; the planner must say so and why.
 # task.gap: the slot's outline, 30 to 60 mm behind the back face.
@@ -433,7 +440,7 @@ in a vertical panel.
 # end effector) is 16.0 mm thick: its 8 mm tip sphere enters a 14 mm hole 4.1 mm, then stops (the
 # index is 15.5, the little finger's tip 13.6 but it is 19 mm shorter than the middle finger, and the
 # finger row is 45.7 mm broad 10 mm behind the middle tip). p_G is 65 mm past the front face, and no
-# route round the 1000 mm panel reaches it. So no plan exists; the planner must say so and why.
+# route round the 1400 mm panel reaches it. So no plan exists; the planner must say so and why.
 # task.gap: the hole's outline, 30 to 60 mm behind the back face.
 """
     text = write_study(name, "Right hand to a point behind a 14 mm round hole in a guard panel (too small)",
