@@ -53,6 +53,12 @@ foreach(line IN LISTS expected_lines)
     set(study "")
   endif()
 endforeach()
+# The committed studies, expected.yaml and meshes are what their scripts write.
+add_test(NAME study.test_set_files_up_to_date
+  COMMAND ${Python3_EXECUTABLE} ${test_set_dir}/tools/make_test_studies.py --check)
+add_test(NAME study.test_set_meshes_up_to_date
+  COMMAND ${Python3_EXECUTABLE} ${test_set_dir}/tools/make_test_meshes.py --check)
+set_tests_properties(study.test_set_files_up_to_date study.test_set_meshes_up_to_date PROPERTIES LABELS studies)
 if(count EQUAL 0)
   message(FATAL_ERROR "${expected_file}: no study with an expected verdict")
 endif()

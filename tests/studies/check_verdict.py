@@ -24,7 +24,7 @@ def main():
     parser.add_argument("--narrowgap", required=True, help="the narrowgap executable")
     parser.add_argument("--study", required=True)
     parser.add_argument("--expected", required=True, choices=sorted(EXIT_OF))
-    parser.add_argument("--out", required=True, help="result folder (replaced)")
+    parser.add_argument("--out", required=True, help="result folder (its result.json is removed first)")
     parser.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE")
     args = parser.parse_args()
 
@@ -32,8 +32,10 @@ def main():
     cmd = [args.narrowgap, "run", args.study, "--out", args.out, "--quiet"]
     for s in args.sets:
         cmd += ["--set", s]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
     result_file = os.path.join(args.out, "result.json")
+    if os.path.exists(result_file):
+        os.remove(result_file)  # a run that writes nothing must not be judged by an old result
+    proc = subprocess.run(cmd, capture_output=True, text=True)
     result = {}
     if os.path.exists(result_file):
         try:
