@@ -52,7 +52,7 @@ studies:
     why: "fingers 73.5 x 20.1 mm, palm with thumb 99 x 32.9 mm: both fit the 120 mm square"
   panel_horizontal_slot_11.yaml:
     expected: no_plan
-    why: "the middle fingertip is 16 mm thick (thinnest finger part 13.6 mm) > 11 mm; only the 10 mm sphere passes"
+    why: "this manikin's middle fingertip is 16 mm thick (thinnest finger part 13.6 mm) > 11 mm; only the 10 mm sphere passes"
   panel_round_hole_14.yaml:
     expected: no_plan
-    why: "the middle fingertip is 16 mm thick > 14 mm hole; only the 10 mm sphere passes"
+    why: "this manikin's middle fingertip is 16 mm thick > 14 mm hole; only the 10 mm sphere passes"

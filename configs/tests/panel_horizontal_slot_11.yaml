@@ -29,9 +29,11 @@
 # The 10 mm sphere passes the slot (0.5 mm each side), so a sphere path exists. The hand's thinnest
 # part is the little finger's distal segment, 13.6 mm; the middle fingertip (the end effector) is
 # 16.0 mm thick: its 8 mm tip sphere enters an 11 mm slot only 2.2 mm. p_G is 65 mm past the front
-# face, and no route round the 1400 mm panel reaches it. An adult's fingertip is thicker than 11 mm
-# (ISO 13857 Table 4: slots of 10-12 mm admit only the fingertip, 100 mm deep or less, and only with
-# a thinner finger than this model's). So no plan exists; the planner must say so and why.
+# face, and no route round the 1400 mm panel reaches it. So no plan exists for this manikin; the
+# planner must say so and why.
+# CAUTION for designers: this is the verdict for this manikin (a 1755 mm man, a 16 mm fingertip),
+# not a safety statement: ISO 13857 (Table 4), which covers people from 14 years, asks for at least
+# 100 mm behind a 10-12 mm slot, deeper than p_G here, because smaller fingers do get through.
 # task.gap: the slot's outline, 30 to 60 mm behind the back face.
 study: panel_horizontal_slot_11
 description: "Right hand to a point behind an 11 mm slot in a guard panel (too narrow)"

@@ -31,8 +31,12 @@
 # end effector) is 16.0 mm thick: its 8 mm tip sphere enters a 14 mm hole 4.1 mm, then stops (the
 # index is 15.5, the little finger's tip 13.6 but it is 19 mm shorter than the middle finger, and
 # the finger row is 45.7 mm broad 10 mm behind the middle tip). p_G is 65 mm past the front face,
-# and no route round the 1400 mm panel reaches it. So no plan exists; the planner must say so and
-# why. task.gap: the hole's outline, 30 to 60 mm behind the back face.
+# and no route round the 1400 mm panel reaches it. So no plan exists for this manikin; the planner
+# must say so and why.
+# CAUTION for designers: this is the verdict for this manikin (a 1755 mm man, a 16 mm fingertip),
+# not a safety statement: ISO 13857 (Table 4), which covers people from 14 years, asks for at least
+# 120 mm behind a 12-20 mm round hole, deeper than p_G here, because smaller fingers do get through.
+# task.gap: the hole's outline, 30 to 60 mm behind the back face.
 study: panel_round_hole_14
 description: "Right hand to a point behind a 14 mm round hole in a guard panel (too small)"
 

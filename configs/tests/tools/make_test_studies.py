@@ -416,15 +416,17 @@ in a vertical panel.
 # The 10 mm sphere passes the slot (0.5 mm each side), so a sphere path exists. The hand's thinnest
 # part is the little finger's distal segment, 13.6 mm; the middle fingertip (the end effector) is
 # 16.0 mm thick: its 8 mm tip sphere enters an 11 mm slot only 2.2 mm. p_G is 65 mm past the front
-# face, and no route round the 1400 mm panel reaches it. An adult's fingertip is thicker than 11 mm
-# (ISO 13857 Table 4: slots of 10-12 mm admit only the fingertip, 100 mm deep or less, and only with
-# a thinner finger than this model's). So no plan exists; the planner must say so and why.
+# face, and no route round the 1400 mm panel reaches it. So no plan exists for this manikin; the
+# planner must say so and why.
+# CAUTION for designers: this is the verdict for this manikin (a 1755 mm man, a 16 mm fingertip), not
+# a safety statement: ISO 13857 (Table 4), which covers people from 14 years, asks for at least 100 mm
+# behind a 10-12 mm slot, deeper than p_G here, because smaller fingers do get through.
 # task.gap: the slot's outline, 30 to 60 mm behind the back face.
 """
     text = write_study(name, "Right hand to a point behind an 11 mm slot in a guard panel (too narrow)",
                        header, panel_obstacles(("rect", 200, 11)), panel_goal(45), *panel_gap(30, 60, 200, 11))
-    out.append((name, text, "no_plan", "the middle fingertip is 16 mm thick (thinnest finger part 13.6 mm) > 11 mm; "
-                                       "only the 10 mm sphere passes"))
+    out.append((name, text, "no_plan", "this manikin's middle fingertip is 16 mm thick (thinnest finger part 13.6 mm) "
+                                       "> 11 mm; only the 10 mm sphere passes"))
 
     name = "panel_round_hole_14"
     header = f"""\
@@ -440,12 +442,16 @@ in a vertical panel.
 # end effector) is 16.0 mm thick: its 8 mm tip sphere enters a 14 mm hole 4.1 mm, then stops (the
 # index is 15.5, the little finger's tip 13.6 but it is 19 mm shorter than the middle finger, and the
 # finger row is 45.7 mm broad 10 mm behind the middle tip). p_G is 65 mm past the front face, and no
-# route round the 1400 mm panel reaches it. So no plan exists; the planner must say so and why.
+# route round the 1400 mm panel reaches it. So no plan exists for this manikin; the planner must say
+# so and why.
+# CAUTION for designers: this is the verdict for this manikin (a 1755 mm man, a 16 mm fingertip), not
+# a safety statement: ISO 13857 (Table 4), which covers people from 14 years, asks for at least 120 mm
+# behind a 12-20 mm round hole, deeper than p_G here, because smaller fingers do get through.
 # task.gap: the hole's outline, 30 to 60 mm behind the back face.
 """
     text = write_study(name, "Right hand to a point behind a 14 mm round hole in a guard panel (too small)",
                        header, panel_obstacles(("round", 14)), panel_goal(45), *panel_gap(30, 60, 14, 14))
-    out.append((name, text, "no_plan", "the middle fingertip is 16 mm thick > 14 mm hole; only the 10 mm sphere passes"))
+    out.append((name, text, "no_plan", "this manikin's middle fingertip is 16 mm thick > 14 mm hole; only the 10 mm sphere passes"))
     return out
 
 
