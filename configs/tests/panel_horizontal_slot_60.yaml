@@ -1,11 +1,12 @@
 # Test set (issue 11): horizontal slot 60 x 200 mm (height x length) in a vertical panel.
 #
 # The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm,
-# anthropometry.h): fingers together and rigid, the middle fingertip is the end effector. Middle
-# finger 77 mm long, 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm
-# (little, distal). The finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its
-# cross-section at a given distance behind the middle fingertip (breadth x thickness, smallest
-# round hole, smallest square hole with the row on the diagonal):
+# anthropometry.h):
+# fingers together and rigid, the middle fingertip is the end effector. Middle finger 77 mm long,
+# 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm (little, distal). The
+# finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its cross-section at a given
+# distance behind the middle fingertip (breadth x thickness, smallest round hole, smallest square
+# hole with the row on the diagonal):
 #     20 mm: 58.4 x 16.0, round 58.5, square 45.9      45 mm: 67.5 x 20.0, round 67.6, square 53.0
 #     25 mm: 62.4 x 16.0, round 62.5, square 48.7      55 mm: 71.7 x 20.1, round 71.7, square 56.4
 #     35 mm: 64.3 x 16.0, round 64.4, square 50.0      65 mm: 73.5 x 20.1, round 73.6, square 57.7

@@ -1,11 +1,12 @@
 # Test set (issue 11): 120 mm round hole through the panel.
 #
 # The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm,
-# anthropometry.h): fingers together and rigid, the middle fingertip is the end effector. Middle
-# finger 77 mm long, 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm
-# (little, distal). The finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its
-# cross-section at a given distance behind the middle fingertip (breadth x thickness, smallest
-# round hole, smallest square hole with the row on the diagonal):
+# anthropometry.h):
+# fingers together and rigid, the middle fingertip is the end effector. Middle finger 77 mm long,
+# 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm (little, distal). The
+# finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its cross-section at a given
+# distance behind the middle fingertip (breadth x thickness, smallest round hole, smallest square
+# hole with the row on the diagonal):
 #     20 mm: 58.4 x 16.0, round 58.5, square 45.9      45 mm: 67.5 x 20.0, round 67.6, square 53.0
 #     25 mm: 62.4 x 16.0, round 62.5, square 48.7      55 mm: 71.7 x 20.1, round 71.7, square 56.4
 #     35 mm: 64.3 x 16.0, round 64.4, square 50.0      65 mm: 73.5 x 20.1, round 73.6, square 57.7
@@ -23,8 +24,9 @@
 # whatever the posture: an arm reaching round an edge crosses the panel's plane outside its outline,
 # at least 700 mm from p_G, and the chain shoulder-to-fingertip is 748 mm long, so the shoulder
 # itself would have to be within 48 mm of that edge, in the panel's plane; no lean or crouch does
-# it. The hole is a 64-sided polygon circumscribed about the circle (never narrower than 120 mm),
-# in a 200 mm square tile (configs/tests/meshes/round_hole_tile_120.stl,
+# it.
+# The hole is a 64-sided polygon circumscribed about the circle (never narrower than 120 mm), in a
+# 200 mm square tile (configs/tests/meshes/round_hole_tile_120.stl,
 # configs/tests/tools/make_test_meshes.py); boxes make the rest of the plate.
 #
 # Expected verdict: success.
@@ -33,7 +35,8 @@
 # hole. If the tip goes to the gap box's deepest (60 mm past the back face, 80 past the front
 # face), the thumb and the palm's front enter: 96.7 mm, still 11.6 mm clear each side; the whole
 # palm needs 99.4 mm, the wrist 48 mm. Any wrist angle fits (the hole is round) and the hand may
-# tilt some 15 degrees. task.gap: the hole's outline, 30 to 60 mm past the back face.
+# tilt some 15 degrees.
+# task.gap: the hole's outline, 30 to 60 mm past the back face.
 study: panel_round_hole_120
 description: "Right hand through the panel by a 120 mm round hole"
 

@@ -1,11 +1,12 @@
 # Test set (issue 11): 60 mm square hole through the panel.
 #
 # The hand (built-in manikin, stature 1755; default_manikin.cpp buildHand/buildArm,
-# anthropometry.h): fingers together and rigid, the middle fingertip is the end effector. Middle
-# finger 77 mm long, 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm
-# (little, distal). The finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its
-# cross-section at a given distance behind the middle fingertip (breadth x thickness, smallest
-# round hole, smallest square hole with the row on the diagonal):
+# anthropometry.h):
+# fingers together and rigid, the middle fingertip is the end effector. Middle finger 77 mm long,
+# 16.0 mm thick distally, 20.1 mm proximally; thinnest finger part 13.6 mm (little, distal). The
+# finger row is 60 mm broad at the tips and 75.7 mm at the knuckles; its cross-section at a given
+# distance behind the middle fingertip (breadth x thickness, smallest round hole, smallest square
+# hole with the row on the diagonal):
 #     20 mm: 58.4 x 16.0, round 58.5, square 45.9      45 mm: 67.5 x 20.0, round 67.6, square 53.0
 #     25 mm: 62.4 x 16.0, round 62.5, square 48.7      55 mm: 71.7 x 20.1, round 71.7, square 56.4
 #     35 mm: 64.3 x 16.0, round 64.4, square 50.0      65 mm: 73.5 x 20.1, round 73.6, square 57.7
@@ -23,7 +24,8 @@
 # whatever the posture: an arm reaching round an edge crosses the panel's plane outside its outline,
 # at least 700 mm from p_G, and the chain shoulder-to-fingertip is 748 mm long, so the shoulder
 # itself would have to be within 48 mm of that edge, in the panel's plane; no lean or crouch does
-# it. The square hole is the space between four boxes.
+# it.
+# The square hole is the space between four boxes.
 #
 # Expected verdict: success (tight: the fingers must lie on the hole's diagonal).
 # p_G is only 25 mm past the back face here (the other holes: 45 mm), chosen from the geometry
@@ -34,7 +36,8 @@
 # deepest (35 mm past the back face: fingers 35-55 mm behind the tip) they need 56.4 mm: 1.8 mm
 # each side, the clearance of the shipped engine_bay_pipes (a 16 mm finger in an 18 mm gap). The
 # thumb (67 mm behind the tip) never enters. The fingers must be within about 10 degrees of the
-# hole's axis. task.gap: the hole's outline, 15 to 35 mm past the back face.
+# hole's axis.
+# task.gap: the hole's outline, 15 to 35 mm past the back face.
 study: panel_square_hole_60
 description: "Right hand through the panel by a 60 mm square hole"
 

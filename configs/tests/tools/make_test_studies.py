@@ -182,7 +182,8 @@ def reflow(header, width=100):
             head, rest = line[:cut], line[cut + 1:]
             lines[i] = head
             nxt = lines[i + 1] if i + 1 < len(lines) else ""
-            if nxt.startswith("# ") and not nxt.startswith("#  "):
+            # Carry the rest into the next line unless it ends a sentence (the next line may start a paragraph).
+            if nxt.startswith("# ") and not nxt.startswith("#  ") and not rest.endswith((".", ":")):
                 lines[i + 1] = "# " + rest + " " + nxt[2:]
             else:
                 lines.insert(i + 1, "# " + rest)
