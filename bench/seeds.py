@@ -9,6 +9,7 @@ planning time, and the distinct reasons of the runs that did not match.
 
     python3 bench/seeds.py [--seeds 20] [--studies GLOB] [--jobs 2] [--threads 1]
                            [--binary build/bin/narrowgap] [--out docs/validation.md] [--set KEY=VALUE ...]
+                           [--note TEXT]
 
 --studies may be given several times; paths are relative to the repository's
 root. The sphere path length is result.json's sphere_path.length, else the
@@ -113,6 +114,7 @@ def main():
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "validation.md"))
     parser.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
                         help="extra override for every run")
+    parser.add_argument("--note", default="", help="a line for the page's header, e.g. which build the binary is")
     args = parser.parse_args()
     exe = args.binary or narrowgap_binary(args.build)
     if not os.path.exists(exe):
@@ -125,6 +127,7 @@ def main():
     if not studies:
         raise SystemExit("no study matched")
     expected = read_expected()
+    binary_time = time.strftime("%Y-%m-%d %H:%M", time.gmtime(os.path.getmtime(exe)))
 
     jobs = [(s, seed) for s in studies for seed in range(1, args.seeds + 1)]
     print(f"{len(studies)} studies x {args.seeds} seeds = {len(jobs)} runs, {args.jobs} at once, "
@@ -170,7 +173,7 @@ def main():
         "studies: `success`; test set: `configs/tests/expected.yaml`). Sphere path length is "
         "`sphere_path.length` of result.json (mm), time is `timing.total` (s).",
         "",
-        f"- binary: `{exe}`",
+        f"- binary: `{exe}` (modified {binary_time} UTC)" + (f"; {args.note}" if args.note else ""),
         f"- machine: {machine()}",
         f"- command: `python3 bench/seeds.py --seeds {args.seeds} --jobs {args.jobs} --threads {args.threads}"
         + "".join(f" --studies '{g}'" for g in (args.studies or [])) + f"{sets}`",
