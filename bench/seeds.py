@@ -156,7 +156,8 @@ def main():
             if r["status"] != exp:
                 key = f"{r['status']}: {r['reason']}" if r["reason"] else r["status"]
                 reasons.setdefault(key, []).append(r["seed"])
-        reason_text = "; ".join(f"{k} (seeds {', '.join(map(str, v))})" for k, v in reasons.items())
+        reason_text = "; ".join(f"{k} (seed{'s' if len(v) > 1 else ''} {', '.join(map(str, v))})"
+                                for k, v in reasons.items())
         length_text = (f"{min(lengths):.0f} / {statistics.median(lengths):.0f} / {max(lengths):.0f}"
                        if lengths else "")
         rows.append((os.path.relpath(s, ROOT), exp, str(len(rs)), f"{matching}/{len(rs)}", length_text,
@@ -169,7 +170,7 @@ def main():
         "Written by `python3 bench/seeds.py` (do not edit by hand): every shipped study and every",
         "test-set study ([studies.md](studies.md), \"The test set\") planned with seeds 1 to "
         f"{args.seeds} at its own parameters (the paper's: θ step 5°, n1 = 10, n2 = 100), "
-        f"{args.threads} thread(s) a run. A run *matches* when its status is the expected verdict (shipped "
+        f"{args.threads} thread{'s' if args.threads != 1 else ''} a run. A run *matches* when its status is the expected verdict (shipped "
         "studies: `success`; test set: `configs/tests/expected.yaml`). Sphere path length is "
         "`sphere_path.length` of result.json (mm), time is `timing.total` (s).",
         "",
