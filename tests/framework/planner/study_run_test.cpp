@@ -222,6 +222,46 @@ TEST(StudyRun, SlotNarrowerThanAFingerHasNoPlan) {
   EXPECT_FALSE(run.result.value("reason", "").empty());
 }
 
+TEST(StudyRun, GoalBeyondTheHandsReachHasNoPlanSayingByHowMuch) {
+  // 2.5 m in front of the manikin: farther than the arm, the spine and a lean
+  // over the locked foot together (about 1.8 m from the shoulder).
+  auto overrides = kReduced;
+  overrides.push_back("task.goal=[2500, -200, 1000]");
+  overrides.push_back("task.gap={center: [2500, -200, 1000], size: [20, 20, 20]}");
+  const StudyOutput run =
+      runStudyFile(kSource / "configs" / "studies" / "engine_bay_pipes.yaml", overrides, "out_of_reach");
+  EXPECT_EQ(run.outcome.status, RunStatus::kNoPlan);
+  EXPECT_EQ(run.result["status"], "no_plan");
+  const std::string reason = run.result.value("reason", "");
+  EXPECT_NE(reason.find("mm beyond the right hand's reach"), std::string::npos) << reason;
+  const json& reach = run.result["sphere_path"]["reach_bound"];
+  EXPECT_FALSE(reach["goal_inside"].get<bool>());
+  const Eigen::Vector3d center(reach["center"][0].get<double>(), reach["center"][1].get<double>(),
+                               reach["center"][2].get<double>());
+  const double beyond = (Eigen::Vector3d(2500, -200, 1000) - center).norm() - reach["radius"].get<double>();
+  ASSERT_GT(beyond, 0.0);
+  EXPECT_NE(reason.find(std::to_string(static_cast<int>(std::lround(beyond))) + " mm beyond"), std::string::npos)
+      << reason << " (expected " << beyond << " mm)";
+  // The reach is the arm, the spine and the lean, and the arm is about 0.43 H plus the clavicle.
+  EXPECT_NEAR(reach["radius"].get<double>(),
+              reach["arm"].get<double>() + reach["trunk"].get<double>() + reach["lean"].get<double>(), 1e-6);
+  EXPECT_GT(reach["arm"].get<double>(), 700.0);
+  EXPECT_LT(reach["arm"].get<double>(), 1000.0);
+}
+
+TEST(StudyRun, RollRangeBeyondTheWristRotationLimitsIsBadInput) {
+  const Study study = loadStudy(kSource / "configs" / "studies" / "engine_bay_pipes.yaml", {"parameters.theta_min=-120"});
+  try {
+    validateStudy(study, registry());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("parameters.theta_min"), std::string::npos) << what;
+    EXPECT_NE(what.find("JointRightWristRotation"), std::string::npos) << what;
+    EXPECT_NE(what.find("-120"), std::string::npos) << what;
+  }
+}
+
 TEST(StudyRun, GoalInsideAnObstacleIsBadInputNamingIt) {
   const fs::path file = kSource / "tests" / "data" / "planner" / "goal_in_obstacle.yaml";
   try {
