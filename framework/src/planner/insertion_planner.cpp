@@ -253,7 +253,10 @@ class AngleSearch {
     Eigen::VectorXd q = trace.back();
     const Eigen::Quaterniond R_A(evaluator_.framePose(q, hand_.end_effector).linear());
     for (long i = k_A + 1; i <= static_cast<long>(k_T); ++i) {
-      const double s = static_cast<double>(i - k_A) / static_cast<double>(static_cast<long>(k_T) - k_A);
+      // The turn is over by the approach's middle: the hand comes up to the
+      // opening already aligned, translating, not turning beside it.
+      const double t = static_cast<double>(i - k_A) / static_cast<double>(static_cast<long>(k_T) - k_A);
+      const double s = std::min(1.0, t / opt_.approach_turn_share);
       const Eigen::Matrix3d R = R_A.slerp(s, Eigen::Quaterniond(R_T)).toRotationMatrix();
       const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], theta_rad, true, &R);
       if (!reached()) {

@@ -6,7 +6,14 @@
 namespace narrowgap {
 
 PoseEvaluator::PoseEvaluator(std::shared_ptr<const ManikinModel> model, CollisionWorld& world)
-    : model_(std::move(model)), world_(&world), data_(*model_) {}
+    : model_(std::move(model)), world_(&world), data_(*model_) {
+  const int right_sole = model_->frames[model_->right_foot.sole].link;
+  const int left_sole = model_->frames[model_->left_foot.sole].link;
+  for (const BodyShape& shape : model_->body.shapes) {
+    const bool right = model_->isAncestor(shape.link, right_sole), left = model_->isAncestor(shape.link, left_sole);
+    leg_shape_.push_back(right != left);
+  }
+}
 
 void PoseEvaluator::place(const Eigen::VectorXd& q) {
   forwardKinematics(*model_, data_, q);
@@ -29,6 +36,7 @@ double PoseEvaluator::selfDistance(const Eigen::VectorXd& q, double max_distance
   world_->selfDistances(max_distance_mm, self_scratch_);
   ShapeDistance least;
   for (const ShapeDistance& d : self_scratch_) {
+    if (leg_shape_[d.shape] && leg_shape_[d.obstacle]) continue;
     if (d.distance_mm < least.distance_mm) least = d;
   }
   if (pair) *pair = least;

@@ -90,8 +90,15 @@ double signedDistance(const ManikinModel& model, CollisionWorld& world, const Ei
   return world.minBodyDistance(DistanceQuery{}).distance_mm;
 }
 
-// The least distance between the shapes of a self-collision pair.
+// The least distance between the shapes of a self-collision pair, pairs of
+// two leg shapes left out as the planner leaves them out (pose_evaluator.h):
+// the legs are not planned.
 double selfDistance(const ManikinModel& model, CollisionWorld& world, const Eigen::VectorXd& q) {
+  const int right_sole = model.frames[model.right_foot.sole].link, left_sole = model.frames[model.left_foot.sole].link;
+  const auto leg = [&](int shape) {
+    const int link = model.body.shapes[shape].link;
+    return model.isAncestor(link, right_sole) != model.isAncestor(link, left_sole);
+  };
   KinematicsData data(model);
   forwardKinematics(model, data, q);
   updateShapes(model, data);
@@ -99,7 +106,9 @@ double selfDistance(const ManikinModel& model, CollisionWorld& world, const Eige
   std::vector<ShapeDistance> pairs;
   world.selfDistances(std::numeric_limits<double>::infinity(), pairs);
   double least = std::numeric_limits<double>::infinity();
-  for (const ShapeDistance& d : pairs) least = std::min(least, d.distance_mm);
+  for (const ShapeDistance& d : pairs) {
+    if (!(leg(d.shape) && leg(d.obstacle))) least = std::min(least, d.distance_mm);
+  }
   return least;
 }
 

@@ -46,6 +46,9 @@ struct InsertionOptions {
   // Path length before p_T over which the hand turns from the traced
   // orientation into the insertion orientation.
   double approach_length_mm = 200.0;
+  // Share of the approach over which the hand turns; over the rest it
+  // translates toward p_T in the insertion orientation.
+  double approach_turn_share = 0.5;
   // Clearance the aligned hand needs at p_T: it starts the insertion outside the opening.
   double hand_standoff_mm = 5.0;
   // Smallest step of the hand's swept test (conservative advancement).

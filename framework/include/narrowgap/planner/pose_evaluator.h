@@ -31,7 +31,10 @@ class PoseEvaluator {
 
   // Least signed distance between two body shapes of a self-collision pair
   // (BodyGeometry::self_pairs) at q, mm; `pair` receives the two shapes'
-  // indices (shape, obstacle of the ShapeDistance) when given.
+  // indices (shape, obstacle of the ShapeDistance) when given. Pairs of two
+  // leg shapes are left out: the insertion does not plan the legs (the free
+  // leg hangs from the pelvis as it turns over the locked foot), so their
+  // contacts say nothing about the hand's access.
   double selfDistance(const Eigen::VectorXd& q, double max_distance_mm = std::numeric_limits<double>::infinity(),
                       ShapeDistance* pair = nullptr);
 
@@ -64,6 +67,7 @@ class PoseEvaluator {
   KinematicsData data_;
   long distance_queries_ = 0;
   std::vector<ShapeDistance> self_scratch_;
+  std::vector<char> leg_shape_;  // per body shape: on a leg (below the links both legs hang from)
 };
 
 }  // namespace narrowgap
