@@ -21,6 +21,10 @@ namespace narrowgap {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+// How often p_T is chosen again, farther out, when the approach touches, and
+// how many waypoints before the last p_T the scan goes on from.
+constexpr int kApproachAttempts = 3;
+constexpr std::size_t kApproachBackoff = 3;
 // How much of the sphere path before p_G a reason searches for the opening, mm.
 constexpr double kOpeningSearchMm = 300.0;
 // How far ahead the hand's swept test looks in one distance query, mm.
@@ -90,6 +94,36 @@ struct SharedTrace {
   DenseCheck check;  // of q_I, q[0], q[1], ...: each angle's motion starts with a part of it
 };
 
+// The free width of the opening across `direction_W` at p_W: for chords
+// through p_W in the plane normal to the direction, every 15 degrees, the
+// distance to the obstacles either way (sphere tracing); the narrowest and
+// the widest chord, mm (capped at kMaxChordMm each way).
+std::pair<double, double> openingWidths(CollisionWorld& world, const Eigen::Vector3d& p_W,
+                                        const Eigen::Vector3d& direction_W) {
+  constexpr double kMaxChordMm = 500.0;
+  const Eigen::Vector3d d = direction_W.normalized();
+  const Eigen::Vector3d a = d.unitOrthogonal();
+  const Eigen::Vector3d b = d.cross(a);
+  const auto reach = [&](const Eigen::Vector3d& w) {
+    double t = 0.0;
+    for (int k = 0; k < 200 && t < kMaxChordMm; ++k) {
+      const double clear = world.sphereDistance(p_W + t * w, 0.0);
+      if (clear < 0.05) break;
+      t += clear;
+    }
+    return std::min(t, kMaxChordMm);
+  };
+  double narrowest = std::numeric_limits<double>::infinity(), widest = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    const double phi = k * std::numbers::pi / 12.0;
+    const Eigen::Vector3d w = std::cos(phi) * a + std::sin(phi) * b;
+    const double chord = reach(w) + reach(-w);
+    narrowest = std::min(narrowest, chord);
+    widest = std::max(widest, chord);
+  }
+  return {narrowest, widest};
+}
+
 // One thread's machinery for Figs. 4 to 6.
 class AngleSearch {
  public:
@@ -107,6 +141,7 @@ class AngleSearch {
     const double yaw = inputs.study->manikin.yaw_deg * kDegToRad;
     const Eigen::Vector3d left(-std::sin(yaw), std::cos(yaw), 0.0);
     medial_W_ = inputs.side == Side::kRight ? left : Eigen::Vector3d(-left);
+    evaluator_.planArm(inputs.side);
     evaluator_.place(inputs.q_I);
     body_poses_ = evaluator_.data().X_WS;
   }
@@ -138,20 +173,37 @@ class AngleSearch {
     best.theta_rad = theta_rad;
     const long queries_before = evaluator_.distanceQueries();
 
+    // p_T and the approach to it. An approach that touches an obstacle (it
+    // follows the sphere path, which may run along the surface before the
+    // opening, while the hand turns) is tried again from a p_T farther out:
+    // the scan goes on from kApproachBackoff waypoints before the last p_T.
     auto start = Clock::now();
-    const std::optional<std::size_t> k_T = chooseInsertionStart(theta_rad, out.report);
-    if (!k_T) {
-      out.times.trace_s = secondsSince(start);
-      return finish(out, queries_before);
+    std::optional<Eigen::VectorXd> q_T;
+    std::size_t scan_from = in_.waypoints.size() - 1;
+    for (int attempt = 0; attempt < kApproachAttempts; ++attempt) {
+      const std::string approach_note = out.report.note;
+      const std::optional<std::size_t> k_T = chooseInsertionStart(theta_rad, out.report, scan_from);
+      if (!k_T) {
+        if (attempt > 0) out.report.note = approach_note;  // what stopped it is the approach, not the scan
+        break;
+      }
+      out.report.visible = true;
+      out.report.p_T_index = static_cast<int>(*k_T);
+      best.trace.clear();
+      q_T = traceTo(*k_T, theta_rad, best.trace, out.report);
+      if (!q_T || approachFree(best.trace)) break;
+      q_T.reset();
+      out.report.note = "the approach to the opening touched an obstacle from each of " +
+                        std::to_string(attempt + 1) + " p_T tried, the last at waypoint " + std::to_string(*k_T);
+      if (*k_T <= kApproachBackoff) break;
+      scan_from = *k_T - kApproachBackoff;
     }
-    out.report.visible = true;
-    out.report.p_T_index = static_cast<int>(*k_T);
-    const std::optional<Eigen::VectorXd> q_T = traceTo(*k_T, theta_rad, best.trace, out.report);
     out.times.trace_s = secondsSince(start);
     if (!q_T) {
       best.trace.clear();
       return finish(out, queries_before);
     }
+    out.report.note.clear();
     best.p_T = evaluator_.framePosition(*q_T, hand_.end_effector);
     best.shared_length = shared_length_;
     std::mt19937_64 rng(angleSeed(params_.seed, in_.side, angle_index));
@@ -176,13 +228,13 @@ class AngleSearch {
   // hand_standoff_mm from every obstacle: the insertion starts just outside
   // the opening ("close to the opening of the narrow gap", section 4), not
   // wherever p_N first came into view.
-  std::optional<std::size_t> chooseInsertionStart(double theta_rad, AngleReport& report) {
+  std::optional<std::size_t> chooseInsertionStart(double theta_rad, AngleReport& report, std::size_t scan_from) {
     const auto& p = in_.waypoints;
     const Eigen::Vector3d& p_N = p.back();
     bool any_visible = false;
     double closest = -std::numeric_limits<double>::infinity();
     std::string closest_obstacle;
-    for (std::size_t k = p.size() - 1; k-- > 0;) {
+    for (std::size_t k = std::min(scan_from, p.size() - 1); k-- > 0;) {
       if ((p_N - p[k]).norm() < 1e-6) continue;
       ++counters_.segment_tests;
       if (evaluator_.world().segmentHits(p[k], p_N)) continue;
@@ -203,6 +255,13 @@ class AngleSearch {
     return std::nullopt;
   }
 
+  // Whether the angle's own part of the trace (the approach, after the
+  // shared trace) is free of obstacles and of self-contact, densely.
+  bool approachFree(const std::vector<Eigen::VectorXd>& trace) {
+    const std::vector<Eigen::VectorXd> approach(trace.begin() + static_cast<long>(shared_length_) - 1, trace.end());
+    return denseCheck(evaluator_, approach, opt_.dense_step_mm, opt_.self_contact_mm).first_bad == approach.size();
+  }
+
   // The part of Fig. 4, lines 3-12 that every roll angle shares: the
   // fingertip follows p_1..p_{N-1} with collision avoidance on and the wrist
   // rotation held at its neutral value (clamped to the limits), until IK
@@ -216,8 +275,17 @@ class AngleSearch {
     for (std::size_t i = 0; i + 1 < p.size(); ++i) {
       const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], neutral, true, nullptr);
       if (!reached()) {
-        shared.failure = "IK could not follow the sphere path at waypoint " + std::to_string(i) + " (" +
-                         ikStatusName(last_ik_.status) + ", " + mmText(last_ik_.position_error_mm) + " mm off)";
+        // Where: how far along the path before p_G, and how wide the free
+        // space is across the path there.
+        double to_go = 0.0;
+        for (std::size_t k = i; k + 1 < p.size(); ++k) to_go += (p[k + 1] - p[k]).norm();
+        const Eigen::Vector3d along = p[std::min(i + 1, p.size() - 1)] - p[i > 0 ? i - 1 : 0];
+        const auto [narrowest, widest] = openingWidths(evaluator_.world(), p[i], along);
+        shared.failure = "the hand could not follow the sphere path " + mmText(to_go) + " mm before p_G (waypoint " +
+                         std::to_string(i) + "), where the free space across the path is " + mmText(narrowest) +
+                         " mm at its narrowest and " + mmText(widest) + " mm the other way, the hand " +
+                         mmText(hand_.hand_thickness_mm) + " mm thick at the knuckles: IK " +
+                         ikStatusName(last_ik_.status) + ", " + mmText(last_ik_.position_error_mm) + " mm short";
         break;
       }
       q = q_next;
@@ -379,9 +447,8 @@ class AngleSearch {
     if (!R_target) q[hand_.wrist_rotation] = theta_rad;
     configureStep(base_problem_, hand_, p_target, R_target, colli_avoid, static_cast<int>(model_.body.shapes.size()),
                   &evaluator_.world());
-    IkProblem& problem = base_problem_;
     ++counters_.ik_solves;
-    last_ik_ = ik_->solve(problem, q);
+    last_ik_ = ik_->solve(base_problem_, q);
     if (!reached()) ++counters_.ik_failures;
     return q;
   }
@@ -391,7 +458,6 @@ class AngleSearch {
     return last_ik_.converged() || (last_ik_.position_error_mm <= opt_.reached_tolerance_mm &&
                                     last_ik_.orientation_error_rad <= opt_.reached_tolerance_deg * kDegToRad);
   }
-  const IkResult& lastIk() const { return last_ik_; }
 
   std::string obstacleName(int index) const {
     const auto& obstacles = in_.prepared->scene->obstacles;
@@ -628,10 +694,10 @@ std::string searchFailure(const std::vector<AngleReport>& angles, std::size_t co
   for (const AngleReport& a : angles) {
     if (a.note.rfind("no waypoint", 0) == 0) {
       ++unseen;
-    } else if (a.note.rfind("IK could not", 0) == 0) {
+    } else if (a.note.rfind("IK could not", 0) == 0 || a.note.rfind("the hand could not follow", 0) == 0) {
       ++ik;
       example_ik = &a;
-    } else if (a.note.rfind("the hand, aligned", 0) == 0) {
+    } else if (a.note.rfind("the hand, aligned", 0) == 0 || a.note.rfind("the approach", 0) == 0) {
       ++aligned;
       example_aligned = &a;
     } else if (a.blocked_p_T > 0) {
@@ -670,36 +736,6 @@ std::string searchFailure(const std::vector<AngleReport>& angles, std::size_t co
   }
   if (unseen > 0) why += sep + std::to_string(unseen) + of + ": no waypoint sees p_G";
   return why;
-}
-
-// The free width of the opening across `direction_W` at p_W: for chords
-// through p_W in the plane normal to the direction, every 15 degrees, the
-// distance to the obstacles either way (sphere tracing); the narrowest and
-// the widest chord, mm (capped at kMaxChordMm each way).
-std::pair<double, double> openingWidths(CollisionWorld& world, const Eigen::Vector3d& p_W,
-                                        const Eigen::Vector3d& direction_W) {
-  constexpr double kMaxChordMm = 500.0;
-  const Eigen::Vector3d d = direction_W.normalized();
-  const Eigen::Vector3d a = d.unitOrthogonal();
-  const Eigen::Vector3d b = d.cross(a);
-  const auto reach = [&](const Eigen::Vector3d& w) {
-    double t = 0.0;
-    for (int k = 0; k < 200 && t < kMaxChordMm; ++k) {
-      const double clear = world.sphereDistance(p_W + t * w, 0.0);
-      if (clear < 0.05) break;
-      t += clear;
-    }
-    return std::min(t, kMaxChordMm);
-  };
-  double narrowest = std::numeric_limits<double>::infinity(), widest = 0.0;
-  for (int k = 0; k < 12; ++k) {
-    const double phi = k * std::numbers::pi / 12.0;
-    const Eigen::Vector3d w = std::cos(phi) * a + std::sin(phi) * b;
-    const double chord = reach(w) + reach(-w);
-    narrowest = std::min(narrowest, chord);
-    widest = std::max(widest, chord);
-  }
-  return {narrowest, widest};
 }
 
 // Why the best insertion did not succeed, in a designer's words: where the

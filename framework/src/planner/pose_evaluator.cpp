@@ -37,10 +37,18 @@ double PoseEvaluator::selfDistance(const Eigen::VectorXd& q, double max_distance
   ShapeDistance least;
   for (const ShapeDistance& d : self_scratch_) {
     if (leg_shape_[d.shape] && leg_shape_[d.obstacle]) continue;
+    if (!arm_shape_.empty() && !arm_shape_[d.shape] && !arm_shape_[d.obstacle]) continue;
     if (d.distance_mm < least.distance_mm) least = d;
   }
   if (pair) *pair = least;
   return least.distance_mm;
+}
+
+void PoseEvaluator::planArm(Side side) {
+  arm_shape_.clear();
+  for (const BodyShape& shape : model_->body.shapes) {
+    arm_shape_.push_back(model_->isAncestor(model_->hand(side).shoulder_root, shape.link));
+  }
 }
 
 ShapeDistance PoseEvaluator::shapesDistance(std::span<const Eigen::Isometry3d> X_WS, std::span<const int> shapes,

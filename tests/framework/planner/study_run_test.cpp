@@ -90,15 +90,11 @@ double signedDistance(const ManikinModel& model, CollisionWorld& world, const Ei
   return world.minBodyDistance(DistanceQuery{}).distance_mm;
 }
 
-// The least distance between the shapes of a self-collision pair, pairs of
-// two leg shapes left out as the planner leaves them out (pose_evaluator.h):
-// the legs are not planned.
-double selfDistance(const ManikinModel& model, CollisionWorld& world, const Eigen::VectorXd& q) {
-  const int right_sole = model.frames[model.right_foot.sole].link, left_sole = model.frames[model.left_foot.sole].link;
-  const auto leg = [&](int shape) {
-    const int link = model.body.shapes[shape].link;
-    return model.isAncestor(link, right_sole) != model.isAncestor(link, left_sole);
-  };
+// The least distance between the shapes of a self-collision pair of which
+// one is on the planned arm, as the planner counts self-contact
+// (pose_evaluator.h): the other limbs are not planned.
+double selfDistance(const ManikinModel& model, CollisionWorld& world, const Eigen::VectorXd& q, Side side) {
+  const auto arm = [&](int shape) { return model.isAncestor(model.hand(side).shoulder_root, model.body.shapes[shape].link); };
   KinematicsData data(model);
   forwardKinematics(model, data, q);
   updateShapes(model, data);
@@ -107,7 +103,7 @@ double selfDistance(const ManikinModel& model, CollisionWorld& world, const Eige
   world.selfDistances(std::numeric_limits<double>::infinity(), pairs);
   double least = std::numeric_limits<double>::infinity();
   for (const ShapeDistance& d : pairs) {
-    if (!(leg(d.shape) && leg(d.obstacle))) least = std::min(least, d.distance_mm);
+    if (arm(d.shape) || arm(d.obstacle)) least = std::min(least, d.distance_mm);
   }
   return least;
 }
@@ -119,6 +115,7 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
   auto world = registry().createCollision(
       "fcl", CollisionSetup{scene, std::shared_ptr<const BodyGeometry>(model, &model->body)}, {});
   ASSERT_GE(run.rows.size(), 2u);
+  const Side side = run.result["hand"] == "left" ? Side::kLeft : Side::kRight;
 
   // Joint limits, at every configuration.
   std::vector<Eigen::VectorXd> motion;
@@ -133,7 +130,7 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
   // between them, the joints interpolated in steps of at most 0.05 degree or 0.5 mm.
   for (std::size_t k = 0; k < motion.size(); ++k) {
     ASSERT_GT(signedDistance(*model, *world, motion[k]), 0.0) << "configuration " << k;
-    ASSERT_GT(selfDistance(*model, *world, motion[k]), 0.0) << "self-contact at configuration " << k;
+    ASSERT_GT(selfDistance(*model, *world, motion[k], side), 0.0) << "self-contact at configuration " << k;
     if (k == 0) continue;
     const Eigen::VectorXd dq = motion[k] - motion[k - 1];
     double steps = 1.0;
@@ -144,14 +141,13 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
     for (int s = 1; s < steps; ++s) {
       const Eigen::VectorXd q = motion[k - 1] + (s / steps) * dq;
       ASSERT_GT(signedDistance(*model, *world, q), 0.0) << "between configurations " << k - 1 << " and " << k;
-      ASSERT_GT(selfDistance(*model, *world, q), 0.0) << "self-contact between configurations " << k - 1 << " and " << k;
+      ASSERT_GT(selfDistance(*model, *world, q, side), 0.0) << "self-contact between configurations " << k - 1 << " and " << k;
     }
   }
   // The final fingertip (recomputed by forward kinematics) inside the gap box.
   KinematicsData data(*model);
   forwardKinematics(*model, data, motion.back());
   updateFrames(*model, data);
-  const Side side = run.result["hand"] == "left" ? Side::kLeft : Side::kRight;
   const Eigen::Vector3d tip = data.X_WF[model->hand(side).end_effector].translation();
   ASSERT_TRUE(study.task.gap.has_value());
   const GapRegion& gap = *study.task.gap;

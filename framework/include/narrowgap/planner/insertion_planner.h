@@ -49,8 +49,11 @@ struct InsertionOptions {
   // Share of the approach over which the hand turns; over the rest it
   // translates toward p_T in the insertion orientation.
   double approach_turn_share = 0.5;
-  // Clearance the aligned hand needs at p_T: it starts the insertion outside the opening.
-  double hand_standoff_mm = 5.0;
+  // Clearance the aligned hand needs at p_T: it starts the insertion outside
+  // the opening, with room for the approach's last steps (which follow the
+  // sphere path, not the straight line, and meet the orientation within the
+  // reached tolerance).
+  double hand_standoff_mm = 15.0;
   // Smallest step of the hand's swept test (conservative advancement).
   double sweep_min_step_mm = 1.0;
   // An IK solve whose targets are met this closely counts as reached. The
@@ -63,10 +66,12 @@ struct InsertionOptions {
   double depth_without_gap_mm = 20.0;
   // How many of the best angles are trimmed and improved: max(top_n, this).
   int min_improved = 3;
-  // Self-collision counts from this signed distance down, mm: adjacent
-  // shapes of the flat hand touch by construction and are not self pairs, so
-  // 0 is right for the shipped manikins.
-  double self_contact_mm = 0.0;
+  // Self-collision counts from this signed distance down, mm. The capsules
+  // enclose soft tissue: an upper arm pressed 5 mm into the chest's capsule
+  // is an arm against the chest, which people do, not a limb through the
+  // body. Deeper counts. (Adjacent shapes of the flat hand touch by
+  // construction and are not self pairs.)
+  double self_contact_mm = -5.0;
 };
 
 // What happened at one roll angle (the `angles` table of result.json).

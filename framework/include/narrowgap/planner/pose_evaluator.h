@@ -32,8 +32,10 @@ class PoseEvaluator {
   // Least signed distance between two body shapes of a self-collision pair
   // (BodyGeometry::self_pairs) at q, mm; `pair` receives the two shapes'
   // indices (shape, obstacle of the ShapeDistance) when given. Pairs of two
-  // leg shapes are left out: the insertion does not plan the legs (the free
-  // leg hangs from the pelvis as it turns over the locked foot), so their
+  // leg shapes are left out, and after planArm(side) every pair without a
+  // shape of that arm: the insertion plans the arm that reaches, and the
+  // other limbs only follow the trunk (the free leg hangs from the pelvis as
+  // it turns over the locked foot, the other arm from the thorax), so their
   // contacts say nothing about the hand's access.
   double selfDistance(const Eigen::VectorXd& q, double max_distance_mm = std::numeric_limits<double>::infinity(),
                       ShapeDistance* pair = nullptr);
@@ -43,6 +45,10 @@ class PoseEvaluator {
   // from any configuration.
   ShapeDistance shapesDistance(std::span<const Eigen::Isometry3d> X_WS, std::span<const int> shapes,
                                double max_distance_mm = std::numeric_limits<double>::infinity());
+
+  // Self-contact counts only for pairs with a shape of `side`'s arm (from
+  // its first arm joint to the fingertips).
+  void planArm(Side side);
 
   // The least signed distance over the states strictly between qa and qb,
   // interpolated linearly in joint space in `substeps` equal steps (substeps
@@ -68,6 +74,7 @@ class PoseEvaluator {
   long distance_queries_ = 0;
   std::vector<ShapeDistance> self_scratch_;
   std::vector<char> leg_shape_;  // per body shape: on a leg (below the links both legs hang from)
+  std::vector<char> arm_shape_;  // per body shape: on the planned arm; empty before planArm()
 };
 
 }  // namespace narrowgap
