@@ -25,6 +25,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // how many waypoints before the last p_T the scan goes on from.
 constexpr int kApproachAttempts = 3;
 constexpr std::size_t kApproachBackoff = 3;
+constexpr double kApproachCheckStepMm = 5.0;
 // How much of the sphere path before p_G a reason searches for the opening, mm.
 constexpr double kOpeningSearchMm = 300.0;
 // How far ahead the hand's swept test looks in one distance query, mm.
@@ -257,9 +258,17 @@ class AngleSearch {
 
   // Whether the angle's own part of the trace (the approach, after the
   // shared trace) is free of obstacles and of self-contact, densely.
+  // Only contact matters here, a filter that decides whether to try from
+  // farther out: the queries are bounded at contact, and the states are
+  // kApproachCheckStepMm apart (the chosen motion is checked at
+  // dense_step_mm before it is kept).
   bool approachFree(const std::vector<Eigen::VectorXd>& trace) {
-    const std::vector<Eigen::VectorXd> approach(trace.begin() + static_cast<long>(shared_length_) - 1, trace.end());
-    return denseCheck(evaluator_, approach, opt_.dense_step_mm, opt_.self_contact_mm).first_bad == approach.size();
+    for (std::size_t k = shared_length_; k < trace.size(); ++k) {
+      const StepDistances d = stepDistances(evaluator_, &trace[k - 1], trace[k], kApproachCheckStepMm, 0.0,
+                                            opt_.self_contact_mm);
+      if (d.obstacle_mm <= 0.0 || d.self_mm <= opt_.self_contact_mm) return false;
+    }
+    return true;
   }
 
   // The part of Fig. 4, lines 3-12 that every roll angle shares: the
@@ -399,7 +408,19 @@ class AngleSearch {
     std::stable_sort(samples.begin(), samples.end(),
                      [](const Valid& a, const Valid& b) { return a.least_mm > b.least_mm; });
     start = Clock::now();
-    for (const Valid& sample : samples) insertSample(q_T, sample.p_TS, sample.p_NS, theta_rad, R_hold, best, out.report);
+    for (const Valid& sample : samples) {
+      // A bound without IK: the insertion's least distance is at most the
+      // hand's own along the same segment (IK puts the hand within the
+      // reached tolerance of those poses). Once the best touches nothing,
+      // a sample whose hand alone comes nearer cannot beat it, nor can the
+      // ones after it (sorted). Not where the swept test's lookahead capped
+      // the hand's clearance.
+      if (best.found() && best.score.neg_dist_sum == 0.0 && sample.least_mm < kSweepLookaheadMm &&
+          sample.least_mm + opt_.reached_tolerance_mm <= best.score.least_mm) {
+        break;
+      }
+      insertSample(q_T, sample.p_TS, sample.p_NS, theta_rad, R_hold, best, out.report);
+    }
     out.times.insertion_s += secondsSince(start);
   }
 

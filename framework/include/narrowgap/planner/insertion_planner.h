@@ -50,10 +50,9 @@ struct InsertionOptions {
   // translates toward p_T in the insertion orientation.
   double approach_turn_share = 0.5;
   // Clearance the aligned hand needs at p_T: it starts the insertion outside
-  // the opening, with room for the approach's last steps (which follow the
-  // sphere path, not the straight line, and meet the orientation within the
-  // reached tolerance).
-  double hand_standoff_mm = 15.0;
+  // the opening. Small, so that the straight insertion is short; an approach
+  // that touches on the way is tried again from farther out.
+  double hand_standoff_mm = 5.0;
   // Smallest step of the hand's swept test (conservative advancement).
   double sweep_min_step_mm = 1.0;
   // An IK solve whose targets are met this closely counts as reached. The
