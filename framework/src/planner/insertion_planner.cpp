@@ -209,7 +209,7 @@ class AngleSearch {
     best.shared_length = shared_length_;
     std::mt19937_64 rng(angleSeed(params_.seed, in_.side, angle_index));
     std::normal_distribution<double> shift(0.0, params_.sigma_mm);
-    sampleAndInsert(*q_T, theta_rad, rng, shift, out);
+    sampleAndInsert(*q_T, R_insert_, theta_rad, rng, shift, out);
     if (best.found()) {
       out.report.neg_dist_sum = best.score.neg_dist_sum;
     } else if (out.report.note.empty()) {
@@ -314,6 +314,7 @@ class AngleSearch {
     const auto& p = in_.waypoints;
     const SharedTrace& shared = *shared_;
     const Eigen::Matrix3d R_T = alignedOrientation(p.back() - p[k_T], theta_rad);
+    R_insert_ = R_T;
     // The approach (k_A, k_T]: from the waypoint approach_length_mm before
     // p_T, and at least p_T itself.
     long k_A = static_cast<long>(k_T);
@@ -336,7 +337,7 @@ class AngleSearch {
       const double s = std::min(1.0, t / opt_.approach_turn_share);
       const Eigen::Matrix3d R = R_A.slerp(s, Eigen::Quaterniond(R_T)).toRotationMatrix();
       const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], theta_rad, true, &R);
-      if (!reached()) {
+      if (!reached(opt_.approach_tolerance_mm, opt_.approach_tolerance_deg)) {
         ++report.ik_failures;
         report.note = "IK could not turn the hand toward the opening at waypoint " + std::to_string(i) + " (" +
                       ikStatusName(last_ik_.status) + ", " + mmText(last_ik_.position_error_mm) + " mm, " +
@@ -351,18 +352,23 @@ class AngleSearch {
 
   // Fig. 4, lines 16-35 at q_T: up to n1 valid samples of up to n2 attempts
   // each, each valid one inserted and scored.
-  void sampleAndInsert(const Eigen::VectorXd& q_T, double theta_rad, std::mt19937_64& rng,
-                       std::normal_distribution<double>& shift, AngleOutcome& out) {
+  void sampleAndInsert(const Eigen::VectorXd& q_T, const Eigen::Matrix3d& R_insert, double theta_rad,
+                       std::mt19937_64& rng, std::normal_distribution<double>& shift, AngleOutcome& out) {
     AngleCandidate& best = out.candidate;
     const Eigen::Vector3d& p_N = in_.waypoints.back();
     // The displacement vectors v_I, v_M, v_R from the middle fingertip to the
     // index, middle and ring fingertips, constant for the flat hand: taken in
     // world coordinates at q_T, where the insertion keeps the hand's orientation.
+    // They and the rigid hand are taken in the insertion orientation itself,
+    // which the insertion then holds: the approach may end a few degrees off
+    // it (approach_tolerance_deg), and the first insertion steps, with the
+    // obstacles' potential off, bring the hand onto it.
     const Eigen::Isometry3d X_WEF = evaluator_.framePose(q_T, hand_.end_effector);
-    const std::array<Eigen::Vector3d, 3> v = {
-        evaluator_.framePosition(q_T, hand_.index_tip) - best.p_T, Eigen::Vector3d::Zero(),
-        evaluator_.framePosition(q_T, hand_.ring_tip) - best.p_T};
-    const Eigen::Matrix3d R_hold = X_WEF.linear();
+    const Eigen::Matrix3d& R_hold = R_insert;
+    const auto offset = [&](int frame) {
+      return Eigen::Vector3d(R_hold * (X_WEF.inverse() * evaluator_.framePosition(q_T, frame)));
+    };
+    const std::array<Eigen::Vector3d, 3> v = {offset(hand_.index_tip), Eigen::Vector3d::Zero(), offset(hand_.ring_tip)};
     // Every sweep starts on the fingers' own lines p_T + v -> p_N + v, the
     // same for every attempt: tested once here. If one hits, no shift can
     // give a valid sample at this p_T.
@@ -474,10 +480,11 @@ class AngleSearch {
     return q;
   }
   // Whether the last solve met its targets within the reached tolerances.
-  bool reached() const {
+  bool reached() const { return reached(opt_.reached_tolerance_mm, opt_.reached_tolerance_deg); }
+  bool reached(double position_tolerance_mm, double orientation_tolerance_deg) const {
     if (last_ik_.status == IkStatus::kFailed) return false;
-    return last_ik_.converged() || (last_ik_.position_error_mm <= opt_.reached_tolerance_mm &&
-                                    last_ik_.orientation_error_rad <= opt_.reached_tolerance_deg * kDegToRad);
+    return last_ik_.converged() || (last_ik_.position_error_mm <= position_tolerance_mm &&
+                                    last_ik_.orientation_error_rad <= orientation_tolerance_deg * kDegToRad);
   }
 
   std::string obstacleName(int index) const {
@@ -561,6 +568,7 @@ class AngleSearch {
   IkSolver* ik_ = nullptr;
   const SharedTrace* shared_ = nullptr;
   std::size_t shared_length_ = 0;
+  Eigen::Matrix3d R_insert_ = Eigen::Matrix3d::Identity();  // the insertion orientation of the last traceTo
   IkResult last_ik_;
   Counters counters_;
 };

@@ -61,6 +61,11 @@ struct InsertionOptions {
   // the approach change nothing but the roll, by that much.
   double reached_tolerance_mm = 1.0;
   double reached_tolerance_deg = 3.0;
+  // The approach's targets may be missed by more: it only brings the hand
+  // near p_T; the insertion holds the insertion orientation itself, and its
+  // first steps, the obstacles' potential off, correct the rest.
+  double approach_tolerance_mm = 3.0;
+  double approach_tolerance_deg = 8.0;
   // Without task.gap, how far past p_T toward p_G the fingertip must end.
   double depth_without_gap_mm = 20.0;
   // How many of the best angles are trimmed and improved: max(top_n, this).
