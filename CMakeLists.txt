@@ -49,6 +49,12 @@ add_subdirectory(interfaces)
 add_subdirectory(framework)
 add_subdirectory(conformance)
 add_subdirectory(plugins)
+# What running a study needs and nothing more: the command line and every
+# plugin, without the tests, benchmarks and conformance suites. scripts/setup
+# builds only this target.
+get_property(narrowgap_plugin_targets GLOBAL PROPERTY NARROWGAP_PLUGIN_TARGETS)
+add_custom_target(narrowgap_runtime)
+add_dependencies(narrowgap_runtime narrowgap ${narrowgap_plugin_targets})
 if(NARROWGAP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -54,4 +54,6 @@ function(narrowgap_add_plugin name)
     narrowgap_project_target(${target})
   endif()
   install(TARGETS ${target} LIBRARY DESTINATION "${install_dir}")
+  # Every plugin of the project, for targets that depend on all of them.
+  set_property(GLOBAL APPEND PROPERTY NARROWGAP_PLUGIN_TARGETS ${target})
 endfunction()

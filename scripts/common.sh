@@ -46,12 +46,26 @@ install_packages() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $missing </dev/null
 }
 
-# configure_and_build <build dir> <cmake args>...
-configure_and_build() {
+# configure <build dir> <cmake args>...
+configure() {
   local build_dir="$1"
   shift
   log "configuring $build_dir"
   cmake -S "$NARROWGAP_ROOT" -B "$build_dir" -G Ninja "$@"
-  log "building $build_dir with $NARROWGAP_JOBS jobs"
-  cmake --build "$build_dir" -j "$NARROWGAP_JOBS"
+}
+
+# build <build dir> [<target>...]: those targets, else everything.
+build() {
+  local build_dir="$1"
+  shift
+  local targets=()
+  if [ $# -gt 0 ]; then targets=(--target "$@"); fi
+  log "building ${*:-everything} in $build_dir with $NARROWGAP_JOBS jobs"
+  cmake --build "$build_dir" -j "$NARROWGAP_JOBS" "${targets[@]}"
+}
+
+# configure_and_build <build dir> <cmake args>...: configures, then builds everything.
+configure_and_build() {
+  configure "$@"
+  build "$1"
 }
