@@ -265,7 +265,7 @@ class AngleSearch {
   bool approachFree(const std::vector<Eigen::VectorXd>& trace) {
     for (std::size_t k = shared_length_; k < trace.size(); ++k) {
       const StepDistances d = stepDistances(evaluator_, &trace[k - 1], trace[k], kApproachCheckStepMm, 0.0,
-                                            opt_.self_contact_mm);
+                                            0.0, opt_.self_contact_mm);
       if (d.obstacle_mm <= 0.0 || d.self_mm <= opt_.self_contact_mm) return false;
     }
     return true;
@@ -620,7 +620,7 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   double least_self = check.min_self_distance_mm;
   const auto stepFree = [&](const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double* obstacle_mm) {
     const StepDistances d = stepDistances(eval, &qa, qb, opt.dense_step_mm, std::max(least, 0.0),
-                                          std::max(least_self, opt.self_contact_mm));
+                                          std::max(least_self, opt.self_contact_mm), opt.self_contact_mm);
     if (d.obstacle_mm <= 0.0 || d.self_mm <= opt.self_contact_mm) return false;
     least = std::min(least, d.obstacle_mm);
     least_self = std::min(least_self, d.self_mm);

@@ -179,7 +179,12 @@ HandSweep sweepRigidHand(PoseEvaluator& eval, const RigidHand& hand, std::vector
 
 
 StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb,
-                            double step_mm, double obstacle_bound, double self_bound) {
+                            double step_mm, double obstacle_bound, double self_bound, double self_contact_mm) {
+  // A bounded query may omit whatever lies beyond the bound, and a backend's
+  // broad phase (bounding boxes) cannot tell depths apart: a bound below 0
+  // would hide every contact.
+  obstacle_bound = std::max(obstacle_bound, 0.0);
+  self_bound = std::max(self_bound, 0.0);
   StepDistances out;
   const int substeps = qa ? eval.substepsFor(*qa, qb, step_mm) : 1;
   for (int k = 1; k <= substeps; ++k) {
@@ -195,7 +200,7 @@ StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, cons
       out.self_mm = self;
       out.self_contact = pair;
     }
-    if (out.obstacle_mm <= 0.0 || out.self_mm <= 0.0) break;
+    if (out.obstacle_mm <= 0.0 || out.self_mm <= self_contact_mm) break;
   }
   return out;
 }
@@ -227,7 +232,8 @@ DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& m
     // Bounded by the least distances so far: the least stay exact.
     const StepDistances d =
         stepDistances(eval, k > 0 ? &motion[k - 1] : nullptr, motion[k], step_mm,
-                      std::max(out.min_distance_mm, 0.0), std::max(out.min_self_distance_mm, self_contact_mm));
+                      std::max(out.min_distance_mm, 0.0), std::max(out.min_self_distance_mm, self_contact_mm),
+                      self_contact_mm);
     if (d.obstacle_mm <= 0.0 || d.self_mm <= self_contact_mm) {
       out.first_bad = k;
       out.bad_is_self = d.obstacle_mm > 0.0;

@@ -239,6 +239,17 @@ TEST(InsertionSteps, DenseCheckFindsSelfContact) {
   EXPECT_EQ(check.first_bad, 1u);
   EXPECT_TRUE(check.bad_is_self);
   EXPECT_GT(check.min_self_distance_mm, 0.0);
+  // With an allowance for soft tissue (self-contact from some overlap on):
+  // half the posture's depth is still too deep, and found though the check
+  // passes through shallower overlaps on the way (a negative bound once hid
+  // every contact from the backend's broad phase); more than its depth is
+  // allowed.
+  const double depth = w.eval->selfDistance(crossed);
+  const std::vector<Eigen::VectorXd> motion = {w.q, crossed};
+  const DenseCheck allowed_half = denseCheck(*w.eval, motion, 1.0, 0.5 * depth);
+  EXPECT_EQ(allowed_half.first_bad, 1u);
+  EXPECT_TRUE(allowed_half.bad_is_self);
+  EXPECT_EQ(denseCheck(*w.eval, motion, 1.0, depth - 1.0).first_bad, 2u);
 }
 
 }  // namespace

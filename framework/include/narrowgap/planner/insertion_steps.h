@@ -132,13 +132,15 @@ DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& m
 
 // The least obstacle and self distances between qa and qb (qa excluded, qb
 // included; qb alone when qa is null), sampled so that no shape moves more
-// than step_mm, stopping at the first contact.
+// than step_mm, stopping at the first contact with an obstacle or the first
+// self-contact at or below self_contact_mm. The bounds (mm) let the backend
+// stop looking beyond them; below 0 they count as 0.
 struct StepDistances {
   double obstacle_mm = std::numeric_limits<double>::infinity();
   double self_mm = std::numeric_limits<double>::infinity();
   ShapeDistance obstacle_contact, self_contact;
 };
 StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb,
-                            double step_mm, double obstacle_bound, double self_bound);
+                            double step_mm, double obstacle_bound, double self_bound, double self_contact_mm);
 
 }  // namespace narrowgap
