@@ -35,7 +35,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 MESH_DIR = os.path.normpath(os.path.join(HERE, "..", "meshes"))
 sys.path.insert(0, os.path.join(ROOT, "configs", "scenes", "tools"))
-from make_meshes import Mesh, check_closed, stl_bytes  # noqa: E402  (the shipped scenes' helpers)
+from make_meshes import Mesh, check_closed, stl_bytes, write_or_check  # noqa: E402  (the shipped scenes' helpers)
 
 THICKNESS = 20.0
 WEB = 40.0  # tile border around the hole, each side
@@ -99,13 +99,7 @@ def main():
               f"[{lo[0]:.1f} {lo[1]:.1f} {lo[2]:.1f}] .. [{hi[0]:.1f} {hi[1]:.1f} {hi[2]:.1f}] mm, "
               f"volume {mesh.signed_volume() / 1e3:.1f} cm3 (solid square {expected_volume / 1e3:.1f} cm3)")
         path = os.path.join(args.out, name)
-        if args.check:
-            with open(path, "rb") as f:
-                if f.read() != data:
-                    stale.append(name)
-        else:
-            with open(path, "wb") as f:
-                f.write(data)
+        write_or_check(path, data, args.check, stale, name)
     if stale:
         print("out of date: " + ", ".join(stale), file=sys.stderr)
         return 1
