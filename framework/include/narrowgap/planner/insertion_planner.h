@@ -55,10 +55,9 @@ struct InsertionOptions {
   double hand_standoff_mm = 5.0;
   // Smallest step of the hand's swept test (conservative advancement).
   double sweep_min_step_mm = 1.0;
-  // An IK solve whose targets are met this closely counts as reached. The
-  // orientation's tolerance is loose: the insertion holds the orientation the
-  // hand actually reached at p_T, not the target's, so a few degrees off in
-  // the approach change nothing but the roll, by that much.
+  // An IK solve whose targets are met this closely counts as reached (the
+  // shared trace, the insertion, the drag); a few degrees, since solvers that
+  // weigh the targets against comfort (Ceres) stop a little short of a pose.
   double reached_tolerance_mm = 1.0;
   double reached_tolerance_deg = 3.0;
   // The approach's targets may be missed by more: it only brings the hand
