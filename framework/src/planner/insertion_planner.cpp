@@ -183,9 +183,13 @@ class AngleSearch {
     std::size_t scan_from = in_.waypoints.size() - 1;
     for (int attempt = 0; attempt < kApproachAttempts; ++attempt) {
       const std::string approach_note = out.report.note;
+      const AngleStop approach_stop = out.report.stop;
       const std::optional<std::size_t> k_T = chooseInsertionStart(theta_rad, out.report, scan_from);
       if (!k_T) {
-        if (attempt > 0) out.report.note = approach_note;  // what stopped it is the approach, not the scan
+        if (attempt > 0) {  // what stopped it is the approach, not the scan
+          out.report.note = approach_note;
+          out.report.stop = approach_stop;
+        }
         break;
       }
       out.report.visible = true;
@@ -194,6 +198,7 @@ class AngleSearch {
       q_T = traceTo(*k_T, theta_rad, best.trace, out.report);
       if (!q_T || approachFree(best.trace)) break;
       q_T.reset();
+      out.report.stop = AngleStop::kApproach;
       out.report.note = "the approach to the opening touched an obstacle from each of " +
                         std::to_string(attempt + 1) + " p_T tried, the last at waypoint " + std::to_string(*k_T);
       if (*k_T <= kApproachBackoff) break;
@@ -205,6 +210,7 @@ class AngleSearch {
       return finish(out, queries_before);
     }
     out.report.note.clear();
+    out.report.stop = AngleStop::kNone;
     best.p_T = evaluator_.framePosition(*q_T, hand_.end_effector);
     best.shared_length = shared_length_;
     std::mt19937_64 rng(angleSeed(params_.seed, in_.side, angle_index));
@@ -213,6 +219,7 @@ class AngleSearch {
     if (best.found()) {
       out.report.neg_dist_sum = best.score.neg_dist_sum;
     } else if (out.report.note.empty()) {
+      out.report.stop = AngleStop::kNoSample;
       out.report.note = "no shifted insertion passed the tests in " + std::to_string(out.report.attempts) +
                         " attempts (" + std::to_string(out.report.line_valid) + " passed the fingers' line test, " +
                         std::to_string(out.report.hand_rejected) + " of them refused by the whole hand's test)";
@@ -250,6 +257,7 @@ class AngleSearch {
         closest_obstacle = obstacleName(d.obstacle);
       }
     }
+    report.stop = any_visible ? AngleStop::kHandTouches : AngleStop::kUnseen;
     report.note = !any_visible ? "no waypoint of the sphere path sees p_G"
                                : "the hand, aligned with the insertion at this roll, touches '" + closest_obstacle +
                                      "' at every waypoint that sees p_G (best clearance " + mmText(closest) + " mm)";
@@ -322,6 +330,7 @@ class AngleSearch {
     k_A = std::min(k_A, static_cast<long>(k_T) - 1);
     if (k_A >= static_cast<long>(shared.q.size())) {
       ++report.ik_failures;
+      report.stop = AngleStop::kIk;
       report.note = shared.failure;
       return std::nullopt;
     }
@@ -339,6 +348,7 @@ class AngleSearch {
       const Eigen::VectorXd q_next = predictManikinConfig(q, p[i], theta_rad, true, &R);
       if (!reached(opt_.approach_tolerance_mm, opt_.approach_tolerance_deg)) {
         ++report.ik_failures;
+        report.stop = AngleStop::kIk;
         report.note = "IK could not turn the hand toward the opening at waypoint " + std::to_string(i) + " (" +
                       ikStatusName(last_ik_.status) + ", " + mmText(last_ik_.position_error_mm) + " mm, " +
                       mmText(last_ik_.orientation_error_rad / kDegToRad) + " deg off)";
@@ -376,6 +386,7 @@ class AngleSearch {
       ++counters_.segment_tests;
       if (evaluator_.world().segmentHits(best.p_T + vf, p_N + vf)) {
         out.report.blocked_p_T = 1;
+        out.report.stop = AngleStop::kFingerLines;
         out.report.note = "the fingers' own lines from p_T to p_G already hit an obstacle at this roll";
         return;
       }
@@ -609,6 +620,7 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
     const Eigen::Vector3d tip = eval.framePosition(m.configurations[check.first_bad], hand.end_effector);
     m.first_contact_depth_mm = (tip - c.p_T).dot(direction);
     m.first_contact_shape = shapePart(search, model, check.contact.shape);
+    m.first_contact_self = check.bad_is_self;
     m.first_contact_obstacle = check.bad_is_self ? "the manikin's own " + shapePart(search, model, check.contact.obstacle)
                                                  : search.obstacleName(check.contact.obstacle);
     m.first_contact_point_W = check.contact.p_W_obstacle;
@@ -721,15 +733,15 @@ std::string searchFailure(const std::vector<AngleReport>& angles, std::size_t co
   const AngleReport* example_aligned = nullptr;
   const AngleReport* example_ik = nullptr;
   for (const AngleReport& a : angles) {
-    if (a.note.rfind("no waypoint", 0) == 0) {
+    if (a.stop == AngleStop::kUnseen) {
       ++unseen;
-    } else if (a.note.rfind("IK could not", 0) == 0 || a.note.rfind("the hand could not follow", 0) == 0) {
+    } else if (a.stop == AngleStop::kIk) {
       ++ik;
       example_ik = &a;
-    } else if (a.note.rfind("the hand, aligned", 0) == 0 || a.note.rfind("the approach", 0) == 0) {
+    } else if (a.stop == AngleStop::kHandTouches || a.stop == AngleStop::kApproach) {
       ++aligned;
       example_aligned = &a;
-    } else if (a.blocked_p_T > 0) {
+    } else if (a.stop == AngleStop::kFingerLines) {
       ++blocked_lines;
     } else {
       ++sampled;
@@ -784,8 +796,7 @@ std::string insertionFailure(AngleSearch& search, const InsertionInputs& in, con
   }
   const double depth = best.insertion_depth_mm;
   const Eigen::Vector3d& p_N = in.waypoints.back();
-  const bool self = best.first_contact_obstacle.rfind("the manikin", 0) == 0;
-  const std::string touched = self ? best.first_contact_obstacle : "'" + best.first_contact_obstacle + "'";
+  const std::string touched = best.first_contact_self ? best.first_contact_obstacle : "'" + best.first_contact_obstacle + "'";
   if (best.first_contact_obstacle.empty()) {
     std::snprintf(text, sizeof text, "at theta %.0f deg the fingertip went %.0f mm past p_T without touching anything",
                   best.theta_deg, std::max(0.0, depth));

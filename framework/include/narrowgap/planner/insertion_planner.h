@@ -77,6 +77,17 @@ struct InsertionOptions {
   double self_contact_mm = -5.0;
 };
 
+// Which step stopped a roll angle short of an insertion to score.
+enum class AngleStop {
+  kNone,          // an insertion was scored
+  kUnseen,        // no waypoint of the sphere path sees p_G
+  kHandTouches,   // the aligned hand touches at every waypoint that sees p_G
+  kApproach,      // the approach to the opening touched, from every p_T tried
+  kIk,            // IK could not follow the sphere path or turn the hand
+  kFingerLines,   // the fingers' own lines from p_T to p_G hit an obstacle
+  kNoSample,      // no shifted sample passed the line and hand tests
+};
+
 // What happened at one roll angle (the `angles` table of result.json).
 struct AngleReport {
   double theta_deg = 0.0;
@@ -90,6 +101,7 @@ struct AngleReport {
   int ik_failures = 0;        // IK solves at this angle that did not reach their targets
   std::optional<double> neg_dist_sum;  // of the best sample at this angle, mm
   std::string note;           // why nothing was evaluated, if so
+  AngleStop stop = AngleStop::kNone;  // which step that was
   // Where the hand met the opening: the obstacle the aligned hand touched
   // first in the swept test, and how far the fingertip had gone past p_T, mm.
   std::string blocking_obstacle;
@@ -117,6 +129,7 @@ struct Motion {
   std::string first_contact_shape;
   double first_contact_depth_mm = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d first_contact_point_W = Eigen::Vector3d::Zero();  // on the obstacle
+  bool first_contact_self = false;  // the first contact was with the body itself
   bool success() const { return collision_free && self_collision_free && inside_gap; }
 };
 
