@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "narrowgap/collision_world.h"
 
@@ -33,9 +34,13 @@ void configureStep(IkProblem& problem, const HandInfo& hand, const Eigen::Vector
   }
   problem.world = world;
   problem.self_collision_avoidance = true;
-  problem.avoid_shapes.clear();
-  if (avoid_obstacles) {
-    for (int s = 0; s < body_shapes; ++s) problem.avoid_shapes.push_back(s);
+  // Every body shape, or none; filled only when it changes (once per switch,
+  // not once per solve).
+  if (!avoid_obstacles) {
+    problem.avoid_shapes.clear();
+  } else if (static_cast<int>(problem.avoid_shapes.size()) != body_shapes) {
+    problem.avoid_shapes.resize(static_cast<std::size_t>(body_shapes));
+    std::iota(problem.avoid_shapes.begin(), problem.avoid_shapes.end(), 0);
   }
 }
 
