@@ -1,6 +1,7 @@
 #include "narrowgap/manikin/kinematics.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace narrowgap {
 
@@ -12,34 +13,85 @@ KinematicsData::KinematicsData(const ManikinModel& model)
       X_WF(model.frames.size(), Eigen::Isometry3d::Identity()),
       X_WS(model.body.shapes.size(), Eigen::Isometry3d::Identity()) {}
 
+namespace {
+
+// X_A * X_B into out, through the 3 x 3 and 3 x 1 blocks: out's bottom row
+// stays (0 0 0 1) from KinematicsData's construction. What every link, frame
+// and shape pose costs, several hundred thousand times a plan.
+void compose(const Eigen::Isometry3d& X_A, const Eigen::Isometry3d& X_B, Eigen::Isometry3d& out) {
+  out.linear().noalias() = X_A.linear() * X_B.linear();
+  out.translation().noalias() = X_A.linear() * X_B.translation();
+  out.translation() += X_A.translation();
+}
+
+// The index k of the coordinate axis that `axis` is, +e_k or -e_k (sign
+// set), or -1.
+int coordinateAxis(const Eigen::Vector3d& axis, double* sign) {
+  for (int k = 0; k < 3; ++k) {
+    if (axis == Eigen::Vector3d::Unit(k) || axis == -Eigen::Vector3d::Unit(k)) {
+      *sign = axis[k];
+      return k;
+    }
+  }
+  return -1;
+}
+
+// R := R * rotation(angle) about coordinate axis k (cosine c, sine s): the
+// k-th column stays, the two others turn into each other.
+void rotateAboutCoordinateAxis(Eigen::Matrix3d& R, int k, double c, double s) {
+  const int i = (k + 1) % 3;
+  const int j = (k + 2) % 3;
+  const Eigen::Vector3d col_i = R.col(i);
+  const Eigen::Vector3d col_j = R.col(j);
+  R.col(i) = c * col_i + s * col_j;
+  R.col(j) = c * col_j - s * col_i;
+}
+
+}  // namespace
+
 void forwardKinematics(const ManikinModel& model, KinematicsData& data, const Eigen::VectorXd& q) {
   data.q = q;
   for (int i = 0; i < model.dof(); ++i) {
     const Link& link = model.links[i];
-    const Eigen::Isometry3d& X_WP = link.parent < 0 ? Eigen::Isometry3d::Identity() : data.X_WL[link.parent];
-    const Eigen::Isometry3d X_WJ = X_WP * link.X_PJ;
-    Eigen::Isometry3d X_JL = Eigen::Isometry3d::Identity();
-    if (link.type == JointType::kRevolute) {
-      X_JL.linear() = Eigen::AngleAxisd(q[i], link.axis_J).toRotationMatrix();
+    // The joint frame J in W; X_WL shares its translation (a revolute joint
+    // turns about J's origin) and starts from its rotation.
+    Eigen::Isometry3d& X_WL = data.X_WL[i];
+    if (link.parent < 0) {
+      X_WL.linear() = link.X_PJ.linear();
+      X_WL.translation() = link.X_PJ.translation();
     } else {
-      X_JL.translation() = q[i] * link.axis_J;
+      compose(data.X_WL[link.parent], link.X_PJ, X_WL);
     }
-    data.X_WL[i] = X_WJ * X_JL;
-    data.axis_W[i] = X_WJ.linear() * link.axis_J;
-    data.p_WJ[i] = X_WJ.translation();
+    data.axis_W[i].noalias() = X_WL.linear() * link.axis_J;
+    data.p_WJ[i] = X_WL.translation();
+    if (link.type == JointType::kRevolute) {
+      double sign = 1.0;
+      const int k = coordinateAxis(link.axis_J, &sign);
+      if (k >= 0) {
+        // About -e_k by q is about e_k by -q.
+        Eigen::Matrix3d R = X_WL.linear();
+        rotateAboutCoordinateAxis(R, k, std::cos(q[i]), sign * std::sin(q[i]));
+        X_WL.linear() = R;
+      } else {
+        const Eigen::Matrix3d R_WJ = X_WL.linear();
+        X_WL.linear().noalias() = R_WJ * Eigen::AngleAxisd(q[i], link.axis_J).toRotationMatrix();
+      }
+    } else {
+      X_WL.translation() += q[i] * data.axis_W[i];
+    }
   }
 }
 
 void updateFrames(const ManikinModel& model, KinematicsData& data) {
   for (std::size_t f = 0; f < model.frames.size(); ++f) {
-    data.X_WF[f] = data.X_WL[model.frames[f].link] * model.frames[f].X_LF;
+    compose(data.X_WL[model.frames[f].link], model.frames[f].X_LF, data.X_WF[f]);
   }
 }
 
 void updateShapes(const ManikinModel& model, KinematicsData& data) {
   for (std::size_t s = 0; s < model.body.shapes.size(); ++s) {
     const BodyShape& shape = model.body.shapes[s];
-    data.X_WS[s] = data.X_WL[shape.link] * shape.X_LS;
+    compose(data.X_WL[shape.link], shape.X_LS, data.X_WS[s]);
   }
 }
 

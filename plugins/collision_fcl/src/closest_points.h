@@ -1,7 +1,7 @@
 // Closed-form closest points and signed distances between points, segments,
 // triangles and convex primitives. Everything here is exact up to rounding,
-// except segmentToConvex(), which minimises a convex function to 1e-12 of the
-// segment length (see there).
+// except minimizeAlongSegment(), which minimises a convex function to within
+// 5e-8 mm (see there).
 //
 // Units: mm; all inputs in one common frame, which the caller chooses.
 #pragma once
@@ -10,6 +10,8 @@
 
 #include "narrowgap/closest_points.h"
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 
 namespace narrowgap::fcl_backend {
 
@@ -60,21 +62,48 @@ SurfacePoint boxSdf(const Vec3& p, const Vec3& h);
 SurfacePoint cylinderSdf(const Vec3& p, double r, double hl);
 SurfacePoint sphereSdf(const Vec3& p, double r);
 
+// The signed distances alone, equal to boxSdf(p, h).phi and
+// cylinderSdf(p, r, hl).phi up to rounding: what the segment searches below
+// evaluate dozens of times a query, inline and without the closest point.
+inline double boxPhi(const Vec3& p, const Vec3& h) {
+  const Vec3 d = p.cwiseAbs() - h;
+  const double outside = d.cwiseMax(0.0).norm();
+  return outside > 0.0 ? outside : d.maxCoeff();
+}
+inline double cylinderPhi(const Vec3& p, double r, double hl) {
+  const double dr = std::sqrt(p.x() * p.x() + p.y() * p.y()) - r;
+  const double dz = std::abs(p.z()) - hl;
+  if (dr > 0.0 || dz > 0.0) {
+    const double er = std::max(dr, 0.0);
+    const double ez = std::max(dz, 0.0);
+    return std::sqrt(er * er + ez * ez);
+  }
+  return std::max(dr, dz);
+}
+
 // The point of segment [a, b] where a convex signed distance function is least,
 // found by golden-section search (the signed distance of a convex solid is a
 // convex function, so its restriction to a segment has one minimum interval).
 // Returns the parameter t in [0, 1].
+//
+// The search stops when the bracket is kBracket_mm long on the segment: a
+// signed distance changes by at most the distance moved, so the value at the
+// bracket's middle is then within kBracket_mm / 2 = 5e-8 mm of the least one,
+// a twentieth of the backend's declared 1e-6 mm. A 300 mm forearm axis needs
+// 45 steps instead of a fixed 60.
 template <typename Sdf>
 double minimizeAlongSegment(const Vec3& a, const Vec3& b, const Sdf& sdf) {
   constexpr double kInvPhi = 0.6180339887498949;
-  constexpr int kIterations = 60;  // 0.618^60 ~ 3e-13 of the segment length
+  constexpr double kBracket_mm = 1e-7;
+  constexpr int kMaxIterations = 60;  // 0.618^60 ~ 3e-13 of the segment length
+  const double stop = kBracket_mm / std::max((b - a).norm(), kBracket_mm);
   double lo = 0.0;
   double hi = 1.0;
   double x1 = hi - kInvPhi * (hi - lo);
   double x2 = lo + kInvPhi * (hi - lo);
   double f1 = sdf(a + x1 * (b - a));
   double f2 = sdf(a + x2 * (b - a));
-  for (int i = 0; i < kIterations; ++i) {
+  for (int i = 0; i < kMaxIterations && hi - lo > stop; ++i) {
     if (f1 <= f2) {
       hi = x2;
       x2 = x1;

@@ -7,8 +7,11 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -64,20 +67,47 @@ ShapeDistance axisVsAxis(const Vec3& a1, const Vec3& b1, double r1, const Vec3& 
   return fromAxis(d - r2, sp.on_a, sp.on_b + r2 * n, n, r1);
 }
 
-// Axis against a solid convex primitive given by its signed distance in its frame P.
-template <typename Sdf>
-ShapeDistance axisVsConvex(const Vec3& a, const Vec3& b, double r, const Eigen::Isometry3d& X_WP, const Sdf& sdf) {
+// Axis against a solid convex primitive given by its signed distance in its
+// frame P: phi alone for the search, sdf with the closest point at its end.
+template <typename Phi, typename Sdf>
+ShapeDistance axisVsConvex(const Vec3& a, const Vec3& b, double r, const Eigen::Isometry3d& X_WP, const Phi& phi,
+                           const Sdf& sdf) {
   const Eigen::Isometry3d X_PW = X_WP.inverse();
   const Vec3 a_P = X_PW * a;
   const Vec3 b_P = X_PW * b;
-  const double t = a_P == b_P ? 0.0 : minimizeAlongSegment(a_P, b_P, [&](const Vec3& p) { return sdf(p).phi; });
+  const double t = a_P == b_P ? 0.0 : minimizeAlongSegment(a_P, b_P, phi);
   const Vec3 p_P = a_P + t * (b_P - a_P);
   const SurfacePoint s = sdf(p_P);
   return fromAxis(s.phi, X_WP * p_P, X_WP * s.q, X_WP.linear() * s.n, r);
 }
 
 ShapeDistance axisVsBox(const Vec3& a, const Vec3& b, double r, const Eigen::Isometry3d& X_WB, const Vec3& half) {
-  return axisVsConvex(a, b, r, X_WB, [&](const Vec3& p) { return boxSdf(p, half); });
+  return axisVsConvex(
+      a, b, r, X_WB, [&](const Vec3& p) { return boxPhi(p, half); }, [&](const Vec3& p) { return boxSdf(p, half); });
+}
+
+ShapeDistance axisVsCylinder(const Vec3& a, const Vec3& b, double r, const ObstacleModel& ob) {
+  return axisVsConvex(
+      a, b, r, ob.X_WO, [&](const Vec3& p) { return cylinderPhi(p, ob.radius_mm, ob.half_length_mm); },
+      [&](const Vec3& p) { return cylinderSdf(p, ob.radius_mm, ob.half_length_mm); });
+}
+
+// A lower bound of the distance from axis [a, b] (radius r) to a box or a
+// cylinder obstacle, a few operations against the search's forty: the box
+// against the segment's bounding box in the box's frame; the cylinder as the
+// capsule around it. Exact where the closest point lies on a box face or on
+// the cylinder's side, which is where most near misses are. Callers skip the
+// search when the bound exceeds their limit by more than kBoundSlack_mm, so
+// that rounding in the bound never drops a pair at the limit.
+constexpr double kBoundSlack_mm = 1e-9;
+double convexLowerBound(const Vec3& a, const Vec3& b, double r, const ObstacleModel& ob) {
+  if (ob.type == ShapeType::kBox) {
+    const Vec3 a_O = ob.X_OW * a;
+    const Vec3 b_O = ob.X_OW * b;
+    const Vec3 gap = (a_O.cwiseMin(b_O) - ob.half_mm).cwiseMax(-ob.half_mm - a_O.cwiseMax(b_O)).cwiseMax(0.0);
+    return gap.norm() - r;
+  }
+  return std::sqrt(closestPointsOfSegments(a, b, ob.p_W_a, ob.p_W_b).distance_sq) - ob.radius_mm - r;
 }
 
 bool segmentHitsBox(const Vec3& a, const Vec3& b, const Vec3& half) {
@@ -243,6 +273,16 @@ FclWorld::FclWorld(const CollisionSetup& setup, const PluginOptions& options) {
     }
   }
   model->self_pairs = setup.body->self_pairs;
+  const auto key = [n](int a, int b) { return static_cast<std::size_t>(std::min(a, b)) * n + std::max(a, b); };
+  model->pair_begin.assign(static_cast<std::size_t>(n) * n + 1, 0);
+  for (const auto& [i, j] : model->self_pairs) ++model->pair_begin[key(i, j) + 1];
+  for (std::size_t k = 1; k < model->pair_begin.size(); ++k) model->pair_begin[k] += model->pair_begin[k - 1];
+  model->self_pair_ids.resize(model->self_pairs.size());
+  std::vector<int> fill(model->pair_begin.begin(), model->pair_begin.end() - 1);
+  for (int p = 0; p < static_cast<int>(model->self_pairs.size()); ++p) {
+    const auto& [i, j] = model->self_pairs[p];
+    model->self_pair_ids[fill[key(i, j)]++] = p;
+  }
   model->tree = ObstacleTree(boxes);
   model_ = std::move(model);
   makeObjects();
@@ -254,6 +294,9 @@ void FclWorld::makeObjects() {
   body_.assign(model_->shapes.size(), BodyState{});
   body_objects_.clear();
   for (const auto& s : model_->shapes) body_objects_.push_back(std::make_unique<fcl::CollisionObjectd>(s.geometry));
+  body_object_stale_.assign(model_->shapes.size(), 1);
+  sweep_order_.resize(model_->shapes.size());
+  std::iota(sweep_order_.begin(), sweep_order_.end(), 0);
   obstacle_objects_.clear();
   for (const auto& o : model_->obstacles) {
     obstacle_objects_.push_back(std::make_unique<fcl::CollisionObjectd>(o.geometry, toFcl(o.X_WO)));
@@ -278,9 +321,17 @@ CollisionCapabilities FclWorld::capabilities() const {
 
 std::unique_ptr<CollisionWorld> FclWorld::clone() const {
   std::unique_ptr<FclWorld> copy(new FclWorld(model_));
-  copy->body_ = body_;
-  for (std::size_t i = 0; i < body_.size(); ++i) copy->body_objects_[i]->setTransform(toFcl(body_[i].X_WS));
+  copy->body_ = body_;  // its FCL objects are stale and take these poses on first use
   return copy;
+}
+
+fcl::CollisionObjectd& FclWorld::bodyObject(int shape) {
+  fcl::CollisionObjectd& object = *body_objects_[shape];
+  if (body_object_stale_[shape]) {
+    object.setTransform(toFcl(body_[shape].X_WS));
+    body_object_stale_[shape] = 0;
+  }
+  return object;
 }
 
 void FclWorld::setBodyPoses(std::span<const Eigen::Isometry3d> X_WS) {
@@ -300,8 +351,11 @@ void FclWorld::setBodyPoses(std::span<const Eigen::Isometry3d> X_WS) {
       s.p_W_b = s.X_WS * Vec3(0.0, 0.0, m.half_length_mm);
       s.box_W = boxAround(s.p_W_a, s.p_W_b, m.radius_mm);
     }
-    body_objects_[i]->setTransform(toFcl(s.X_WS));
+    body_object_stale_[i] = 1;
   }
+  body_boxes_finite_ = std::all_of(body_.begin(), body_.end(), [](const BodyState& s) {
+    return s.box_W.min_mm.allFinite() && s.box_W.max_mm.allFinite();
+  });
 }
 
 template <typename Visit>
@@ -325,10 +379,12 @@ bool FclWorld::axisObstacle(const Vec3& a, const Vec3& b, double r, int obstacle
       d = axisVsAxis(a, b, r, ob.p_W_a, ob.p_W_b, ob.radius_mm);
       break;
     case ShapeType::kBox:
+      if (convexLowerBound(a, b, r, ob) > limit + kBoundSlack_mm) return false;
       d = axisVsBox(a, b, r, ob.X_WO, ob.half_mm);
       break;
     case ShapeType::kCylinder:
-      d = axisVsConvex(a, b, r, ob.X_WO, [&](const Vec3& p) { return cylinderSdf(p, ob.radius_mm, ob.half_length_mm); });
+      if (convexLowerBound(a, b, r, ob) > limit + kBoundSlack_mm) return false;
+      d = axisVsCylinder(a, b, r, ob);
       break;
     case ShapeType::kMesh: {
       AxisDistance ad;
@@ -406,7 +462,7 @@ bool FclWorld::boxMesh(int shape, int obstacle, double limit, ShapeDistance* out
     request.gjk_solver_type = fcl::GST_LIBCCD;
     fcl::DistanceResultd result;
     // Mesh first: FCL has no (shape, mesh) entry and would abort.
-    fcl::distance(obstacle_objects_[obstacle].get(), body_objects_[shape].get(), request, result);
+    fcl::distance(obstacle_objects_[obstacle].get(), &bodyObject(shape), request, result);
     if (result.min_distance > 0.0) {
       if (result.min_distance > limit) return false;
       out->distance_mm = result.min_distance;
@@ -471,7 +527,7 @@ bool FclWorld::boxObstacle(int shape, int obstacle, double limit, ShapeDistance*
       break;
     case ShapeType::kBox:
     case ShapeType::kCylinder:
-      fclConvexPair(*body_objects_[shape], *obstacle_objects_[obstacle], &d);
+      fclConvexPair(bodyObject(shape), *obstacle_objects_[obstacle], &d);
       break;
     case ShapeType::kMesh:
       return boxMesh(shape, obstacle, limit, out);
@@ -540,30 +596,84 @@ ShapeDistance FclWorld::minBodyDistance(const DistanceQuery& query) {
   return best;
 }
 
+bool FclWorld::selfPair(int pair, double max_distance_mm, ShapeDistance* out) {
+  const auto [i, j] = model_->self_pairs[pair];
+  const BodyShapeModel& mi = model_->shapes[i];
+  const BodyShapeModel& mj = model_->shapes[j];
+  const BodyState& si = body_[i];
+  const BodyState& sj = body_[j];
+  const bool box_i = mi.type == ShapeType::kBox;
+  const bool box_j = mj.type == ShapeType::kBox;
+  ShapeDistance d;
+  if (!box_i && !box_j) {
+    d = axisVsAxis(si.p_W_a, si.p_W_b, mi.radius_mm, sj.p_W_a, sj.p_W_b, mj.radius_mm);
+  } else if (!box_i) {
+    d = axisVsBox(si.p_W_a, si.p_W_b, mi.radius_mm, sj.X_WS, mj.half_mm);
+  } else if (!box_j) {
+    d = flipped(axisVsBox(sj.p_W_a, sj.p_W_b, mj.radius_mm, si.X_WS, mi.half_mm));
+  } else {
+    fclConvexPair(bodyObject(i), bodyObject(j), &d);
+  }
+  if (d.distance_mm > max_distance_mm) return false;
+  d.shape = i;
+  d.obstacle = j;
+  *out = d;
+  return true;
+}
+
 void FclWorld::selfDistances(double max_distance_mm, std::vector<ShapeDistance>& out) {
   out.clear();
-  for (const auto& [i, j] : model_->self_pairs) {
-    const BodyShapeModel& mi = model_->shapes[i];
-    const BodyShapeModel& mj = model_->shapes[j];
-    const BodyState& si = body_[i];
-    const BodyState& sj = body_[j];
-    if (aabbDistance(si.box_W, sj.box_W) > max_distance_mm) continue;
-    const bool box_i = mi.type == ShapeType::kBox;
-    const bool box_j = mj.type == ShapeType::kBox;
-    ShapeDistance d;
-    if (!box_i && !box_j) {
-      d = axisVsAxis(si.p_W_a, si.p_W_b, mi.radius_mm, sj.p_W_a, sj.p_W_b, mj.radius_mm);
-    } else if (!box_i) {
-      d = axisVsBox(si.p_W_a, si.p_W_b, mi.radius_mm, sj.X_WS, mj.half_mm);
-    } else if (!box_j) {
-      d = flipped(axisVsBox(sj.p_W_a, sj.p_W_b, mj.radius_mm, si.X_WS, mi.half_mm));
-    } else {
-      fclConvexPair(*body_objects_[i], *body_objects_[j], &d);
+  // Boxes apart by more than the bound hold no pair within it; a negative
+  // bound keeps only pairs whose boxes overlap.
+  const double reach = std::max(max_distance_mm, 0.0);
+  near_pairs_.clear();
+  if (body_boxes_finite_) {
+    // Sweep and prune along the axis the shapes spread most along (z for a
+    // standing manikin): the shapes by their boxes' least coordinate
+    // (insertion sort from the last call's order, nearly sorted already),
+    // each against those that start before its box ends plus the bound. A
+    // manikin has hundreds of self pairs, of which a few percent come near.
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 hi = -lo;
+    for (const BodyState& s : body_) {
+      lo = lo.cwiseMin(s.box_W.min_mm);
+      hi = hi.cwiseMax(s.box_W.max_mm);
     }
-    if (d.distance_mm > max_distance_mm) continue;
-    d.shape = i;
-    d.obstacle = j;
-    out.push_back(d);
+    int axis = 0;
+    (hi - lo).maxCoeff(&axis);
+    const auto start = [&](int s) { return body_[s].box_W.min_mm[axis]; };
+    for (std::size_t a = 1; a < sweep_order_.size(); ++a) {
+      const int s = sweep_order_[a];
+      std::size_t b = a;
+      for (; b > 0 && start(sweep_order_[b - 1]) > start(s); --b) sweep_order_[b] = sweep_order_[b - 1];
+      sweep_order_[b] = s;
+    }
+    const std::size_t n = sweep_order_.size();
+    for (std::size_t a = 0; a < n; ++a) {
+      const int sa = sweep_order_[a];
+      const double end = body_[sa].box_W.max_mm[axis] + reach;
+      for (std::size_t b = a + 1; b < n && start(sweep_order_[b]) <= end; ++b) {
+        const int sb = sweep_order_[b];
+        const std::size_t key = static_cast<std::size_t>(std::min(sa, sb)) * n + std::max(sa, sb);
+        const int first = model_->pair_begin[key];
+        const int last = model_->pair_begin[key + 1];
+        if (first == last || aabbDistanceSq(body_[sa].box_W, body_[sb].box_W) > reach * reach) continue;
+        near_pairs_.insert(near_pairs_.end(), model_->self_pair_ids.begin() + first,
+                           model_->self_pair_ids.begin() + last);
+      }
+    }
+    // In the order of self_pairs, as documented.
+    std::sort(near_pairs_.begin(), near_pairs_.end());
+  } else {
+    // A non-finite pose, which cannot be sorted: every pair by its boxes.
+    for (int p = 0; p < static_cast<int>(model_->self_pairs.size()); ++p) {
+      const auto [i, j] = model_->self_pairs[p];
+      if (!(aabbDistanceSq(body_[i].box_W, body_[j].box_W) > reach * reach)) near_pairs_.push_back(p);
+    }
+  }
+  for (int pair : near_pairs_) {
+    ShapeDistance d;
+    if (selfPair(pair, max_distance_mm, &d)) out.push_back(d);
   }
 }
 
@@ -582,9 +692,8 @@ bool FclWorld::segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_
         hit = segmentHitsBox(ob.X_OW * a_W, ob.X_OW * b_W, ob.half_mm);
         break;
       case ShapeType::kCylinder:
-        hit = axisVsConvex(a_W, b_W, 0.0, ob.X_WO, [&](const Vec3& p) {
-                return cylinderSdf(p, ob.radius_mm, ob.half_length_mm);
-              }).distance_mm <= kTouch_mm;
+        hit = convexLowerBound(a_W, b_W, 0.0, ob) <= kTouch_mm + kBoundSlack_mm &&
+              axisVsCylinder(a_W, b_W, 0.0, ob).distance_mm <= kTouch_mm;
         break;
       case ShapeType::kMesh: {
         const Vec3 a_M = ob.X_OW * a_W;

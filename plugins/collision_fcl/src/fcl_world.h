@@ -74,6 +74,10 @@ struct WorldModel {
   std::vector<ObstacleModel> obstacles;
   std::vector<BodyShapeModel> shapes;
   std::vector<std::pair<int, int>> self_pairs;
+  // The self pairs by shapes: those naming shapes {a, b}, a < b, are
+  // self_pair_ids[pair_begin[a * n + b] .. pair_begin[a * n + b + 1]).
+  std::vector<int> pair_begin;
+  std::vector<int> self_pair_ids;
   ObstacleTree tree;
   bool broadphase = true;
   bool solid_meshes = true;
@@ -113,13 +117,25 @@ class FclWorld final : public CollisionWorld {
   bool boxObstacle(int shape, int obstacle, double limit, ShapeDistance* out);
   bool boxMesh(int shape, int obstacle, double limit, ShapeDistance* out);
   bool fclConvexPair(const fcl::CollisionObjectd& body, const fcl::CollisionObjectd& other, ShapeDistance* out) const;
+  // Self pair `pair` (an index of WorldModel::self_pairs) if nearer than max_distance_mm.
+  bool selfPair(int pair, double max_distance_mm, ShapeDistance* out);
   // Visits obstacles near a box in world coordinates, every one without the broad phase.
   template <typename Visit>
   void forObstacles(const Aabb& box, double& limit, const Visit& visit) const;
+  // FCL's object of a body shape at its current pose. Only box pairs and
+  // meshes go through FCL, so setBodyPoses() marks the objects stale and they
+  // take the pose (and recompute FCL's bounding box) on first use.
+  fcl::CollisionObjectd& bodyObject(int shape);
 
   std::shared_ptr<const WorldModel> model_;
   std::vector<BodyState> body_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> body_objects_;
+  std::vector<char> body_object_stale_;  // per shape: body_objects_ lags body_
+  bool body_boxes_finite_ = true;        // every body_[i].box_W
+  // selfDistances()' sweep: the shapes by their boxes' least x, re-sorted
+  // from the last order each call, and the pairs whose boxes come near.
+  std::vector<int> sweep_order_;
+  std::vector<int> near_pairs_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacle_objects_;
 };
 

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "narrowgap/geometry.h"
@@ -11,10 +13,10 @@
 namespace narrowgap::fcl_backend {
 
 // Distance between two boxes (0 when they overlap), mm.
-inline double aabbDistance(const Aabb& a, const Aabb& b) {
-  const Eigen::Vector3d gap = (a.min_mm - b.max_mm).cwiseMax(b.min_mm - a.max_mm).cwiseMax(0.0);
-  return gap.norm();
+inline double aabbDistanceSq(const Aabb& a, const Aabb& b) {
+  return (a.min_mm - b.max_mm).cwiseMax(b.min_mm - a.max_mm).cwiseMax(0.0).squaredNorm();
 }
+inline double aabbDistance(const Aabb& a, const Aabb& b) { return std::sqrt(aabbDistanceSq(a, b)); }
 
 class ObstacleTree {
  public:
@@ -27,12 +29,15 @@ class ObstacleTree {
   template <typename Visit>
   void visit(const Aabb& query, double& limit, const Visit& visit) const {
     if (nodes_.empty()) return;
-    thread_local std::vector<std::pair<int, double>> stack;
-    stack.clear();
-    stack.emplace_back(0, aabbDistance(query, nodes_[0].box));
-    while (!stack.empty()) {
-      const auto [id, bound] = stack.back();
-      stack.pop_back();
+    // The tree is balanced (median splits), so a depth-first stack holds at
+    // most depth + 1 <= 33 nodes for any count that fits an int: a fixed
+    // array on the stack, with no allocation and no thread_local (which costs
+    // a __tls_get_addr call per query in a plugin).
+    std::array<std::pair<int, double>, 64> stack;
+    int top = 0;
+    stack[top++] = {0, aabbDistance(query, nodes_[0].box)};
+    while (top > 0) {
+      const auto [id, bound] = stack[--top];
       if (bound > limit) continue;
       const Node& node = nodes_[id];
       if (node.obstacle >= 0) {
@@ -42,11 +47,11 @@ class ObstacleTree {
       const double dl = aabbDistance(query, nodes_[node.left].box);
       const double dr = aabbDistance(query, nodes_[node.right].box);
       if (dl <= dr) {
-        if (dr <= limit) stack.emplace_back(node.right, dr);
-        if (dl <= limit) stack.emplace_back(node.left, dl);
+        if (dr <= limit) stack[top++] = {node.right, dr};
+        if (dl <= limit) stack[top++] = {node.left, dl};
       } else {
-        if (dl <= limit) stack.emplace_back(node.left, dl);
-        if (dr <= limit) stack.emplace_back(node.right, dr);
+        if (dl <= limit) stack[top++] = {node.left, dl};
+        if (dr <= limit) stack[top++] = {node.right, dr};
       }
     }
   }
