@@ -630,59 +630,40 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   // so the motion's least distances are kept up to date rather than re-checked.
   double least = check.min_distance_mm;
   double least_self = check.min_self_distance_mm;
-  const auto stepFree = [&](const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, double* obstacle_mm) {
+  const auto stepFree = [&](const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) {
     const StepDistances d = stepDistances(eval, &qa, qb, opt.dense_step_mm, std::max(least, 0.0),
                                           std::max(least_self, opt.self_contact_mm), opt.self_contact_mm);
     if (d.obstacle_mm <= 0.0 || d.self_mm <= opt.self_contact_mm) return false;
     least = std::min(least, d.obstacle_mm);
     least_self = std::min(least_self, d.self_mm);
-    if (obstacle_mm) *obstacle_mm = d.obstacle_mm;
     return true;
   };
 
-  Eigen::VectorXd q = m.configurations.back();
-  Eigen::Vector3d tip = eval.framePosition(q, hand.end_effector);
-  const Eigen::Matrix3d R_hold = eval.framePose(q, hand.end_effector).linear();
-  double step = opt.drag_step_mm;
-  for (int k = 0; k < opt.drag_max_steps && step >= opt.drag_min_step_mm; ++k) {
-    const Eigen::Vector3d remaining = p_N - tip;
-    if (remaining.norm() < opt.drag_min_step_mm) break;
-    const Eigen::Vector3d target = tip + std::min(step, remaining.norm()) * remaining.normalized();
-    // The hand first keeps the orientation the insertion gave it (inside the
-    // opening it translates, as it went in); where that cannot go on, it may
-    // turn, the wrist rotation held. Progress is toward p_N itself, not only
-    // along the insertion: a shifted sample (p_NS) may end beside p_N, and the
-    // drag must be able to bring the fingertip back sideways. An unreached
-    // solve is never kept.
-    Eigen::VectorXd q_new;
-    Eigen::Vector3d tip_new;
-    bool moved = false;
-    for (const bool turn : {false, true}) {
-      q_new = turn ? search.predictManikinConfig(q, target, q[hand.wrist_rotation], true, nullptr)
-                   : search.predictManikinConfig(q, target, c.theta_rad, true, &R_hold);
-      tip_new = eval.framePosition(q_new, hand.end_effector);
-      const bool closer = search.reached() && (p_N - tip_new).norm() < remaining.norm() - 0.1;
-      if (closer && stepFree(q, q_new, nullptr)) {
-        moved = true;
-        break;
-      }
-    }
-    if (!moved) {
-      step *= 0.5;
-      continue;
-    }
-    m.configurations.push_back(q_new);
-    q = q_new;
-    tip = tip_new;
-    step = std::min(step * 1.5, opt.drag_max_step_mm);
-  }
+  // The hand first keeps the orientation the insertion gave it (inside the
+  // opening it translates, as it went in); where that cannot go on, it may
+  // turn, the wrist rotation held. An unreached solve is never kept.
+  const Eigen::Matrix3d R_hold = eval.framePose(m.configurations.back(), hand.end_effector).linear();
+  const DragSolve solve = [&](const Eigen::VectorXd& q, const Eigen::Vector3d& target,
+                              bool turn) -> std::optional<Eigen::VectorXd> {
+    Eigen::VectorXd q_new = turn ? search.predictManikinConfig(q, target, q[hand.wrist_rotation], true, nullptr)
+                                 : search.predictManikinConfig(q, target, c.theta_rad, true, &R_hold);
+    if (!search.reached()) return std::nullopt;
+    return q_new;
+  };
+  const std::vector<Eigen::VectorXd> dragged =
+      dragToward(eval, hand.end_effector, m.configurations.back(), p_N,
+                 {opt.drag_step_mm, opt.drag_min_step_mm, opt.drag_max_step_mm, opt.drag_max_steps}, solve,
+                 stepFree);
+  m.configurations.insert(m.configurations.end(), dragged.begin(), dragged.end());
+  const Eigen::VectorXd q = m.configurations.back();
+  const Eigen::Vector3d tip = eval.framePosition(q, hand.end_effector);
   // (1) the clearance: settle at the reached fingertip position with the
   // repulsive potential on, kept when it adds clearance.
   double goal_clearance = eval.signedDistance(q).distance_mm;
   const Eigen::VectorXd q_settled = search.predictManikinConfig(q, tip, c.theta_rad, true, &R_hold);
   if (search.reached() && (eval.framePosition(q_settled, hand.end_effector) - tip).norm() < 0.5) {
     const double d_settled = eval.signedDistance(q_settled).distance_mm;
-    if (d_settled > goal_clearance && stepFree(q, q_settled, nullptr)) {
+    if (d_settled > goal_clearance && stepFree(q, q_settled)) {
       m.configurations.push_back(q_settled);
       goal_clearance = d_settled;
     }

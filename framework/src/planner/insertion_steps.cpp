@@ -254,4 +254,33 @@ DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& m
   return out;
 }
 
+std::vector<Eigen::VectorXd> dragToward(PoseEvaluator& eval, int end_effector, const Eigen::VectorXd& q0,
+                                        const Eigen::Vector3d& p_N, const DragSteps& steps, const DragSolve& solve,
+                                        const StepAllowed& allowed) {
+  std::vector<Eigen::VectorXd> kept;
+  Eigen::VectorXd q = q0;
+  Eigen::Vector3d tip = eval.framePosition(q, end_effector);
+  double step = steps.step_mm;
+  for (int k = 0; k < steps.max_steps && step >= steps.min_step_mm; ++k) {
+    const Eigen::Vector3d remaining = p_N - tip;
+    if (remaining.norm() < steps.min_step_mm) break;
+    const Eigen::Vector3d target = tip + std::min(step, remaining.norm()) * remaining.normalized();
+    bool moved = false;
+    for (const bool turn : {false, true}) {
+      const std::optional<Eigen::VectorXd> q_new = solve(q, target, turn);
+      if (!q_new) continue;
+      const Eigen::Vector3d tip_new = eval.framePosition(*q_new, end_effector);
+      if ((p_N - tip_new).norm() < remaining.norm() - 0.1 && allowed(q, *q_new)) {
+        kept.push_back(*q_new);
+        q = *q_new;
+        tip = tip_new;
+        moved = true;
+        break;
+      }
+    }
+    step = moved ? std::min(step * 1.5, steps.max_step_mm) : step * 0.5;
+  }
+  return kept;
+}
+
 }  // namespace narrowgap

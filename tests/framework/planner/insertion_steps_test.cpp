@@ -252,5 +252,97 @@ TEST(InsertionSteps, DenseCheckFindsSelfContact) {
   EXPECT_EQ(denseCheck(*w.eval, motion, 1.0, depth - 1.0).first_bad, 2u);
 }
 
+// The drag on the slot panel: the right hand flat (palm down) in the slot,
+// its fingertip 30 mm behind the panel's back face, solved by the gradient IK
+// as the planner does (the orientation held, the obstacles' potential on).
+struct DragInSlot {
+  World w{slotPanel()};
+  const Side side = Side::kRight;
+  const HandInfo& hand = w.model->hand(side);
+  std::unique_ptr<IkSolver> ik = registry().createIk("gradient", IkSetup{w.model}, {});
+  IkProblem problem = handIkProblem(*w.model, side, "right", w.q);
+  Eigen::Matrix3d R_flat;
+
+  DragInSlot() {
+    problem.repulsive = {1.0, 20.0};
+    problem.max_iterations = 200;
+    const RigidHand rigid = rigidHand(*w.eval, hand, w.q, side);
+    R_flat = insertionOrientation({1, 0, 0}, -90 * kDeg, side, {0, 1, 0}, rigid.distal_EF, rigid.palmar_EF);
+  }
+  // The planner's drag solve: a configuration only where the IK reached the target.
+  std::optional<Eigen::VectorXd> solve(const Eigen::VectorXd& q, const Eigen::Vector3d& target, bool turn) {
+    Eigen::VectorXd q_new = q;
+    configureStep(problem, hand, target, turn ? nullptr : &R_flat, true, static_cast<int>(w.model->body.shapes.size()),
+                  w.collision.get());
+    const IkResult r = ik->solve(problem, q_new);
+    if (r.status == IkStatus::kFailed || r.position_error_mm > 1.0 || r.orientation_error_rad > 3 * kDeg) {
+      return std::nullopt;
+    }
+    return q_new;
+  }
+  // The fingertip at p in the slot, from the standing posture.
+  Eigen::VectorXd start(const Eigen::Vector3d& p) {
+    Eigen::VectorXd q = w.q;
+    for (const Eigen::Vector3d& via : {Eigen::Vector3d(520, p.y(), p.z()), p}) {
+      const std::optional<Eigen::VectorXd> next = solve(q, via, false);
+      if (!next) return {};
+      q = *next;
+    }
+    return q;
+  }
+  std::vector<Eigen::VectorXd> drag(const Eigen::VectorXd& q, const Eigen::Vector3d& p_N) {
+    const auto allowed = [&](const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) {
+      const StepDistances d = stepDistances(*w.eval, &qa, qb, 1.0, 0.0, 0.0, -5.0);
+      return d.obstacle_mm > 0.0 && d.self_mm > -5.0;
+    };
+    return dragToward(
+        *w.eval, hand.end_effector, q, p_N, DragSteps{},
+        [&](const Eigen::VectorXd& qa, const Eigen::Vector3d& target, bool turn) { return solve(qa, target, turn); },
+        allowed);
+  }
+};
+
+TEST(InsertionSteps, DragBringsASidewaysFingertipBackIntoTheGap) {
+  // A shifted sample ended 40 mm along the slot from p_N (y -160 against
+  // -200). Only the fingers are in the slot, a row about 60 mm across, so the
+  // fingertip may lie anywhere from y -270 to -130 (the slot spans -300 to
+  // -100): the straight way back to p_N is free, and the drag must take it,
+  // sideways to the insertion, to within its least step (0.5 mm).
+  DragInSlot s;
+  const Eigen::Vector3d p_N(650, -200, 1100);
+  const Eigen::VectorXd q0 = s.start({650, -160, 1100});
+  ASSERT_EQ(q0.size(), s.w.q.size()) << "the IK did not put the hand in the slot";
+  ASSERT_GT(s.w.eval->signedDistance(q0).distance_mm, 0.0) << "the start is not free";
+  const std::vector<Eigen::VectorXd> dragged = s.drag(q0, p_N);
+  ASSERT_FALSE(dragged.empty());
+  const Eigen::Vector3d tip = s.w.eval->framePosition(dragged.back(), s.hand.end_effector);
+  EXPECT_LT((tip - p_N).norm(), 1.0) << tip.transpose();
+  // Every kept step was checked: the whole motion is free.
+  std::vector<Eigen::VectorXd> motion = {q0};
+  motion.insert(motion.end(), dragged.begin(), dragged.end());
+  EXPECT_EQ(denseCheck(*s.w.eval, motion, 1.0, -5.0).first_bad, motion.size());
+}
+
+TEST(InsertionSteps, DragStopsAtTheEndOfTheSlot) {
+  // p_N beyond the slot's end (y -320, the end at -300). Where the fingers
+  // cross the panel (x 600-620, 30-50 mm before the fingertip) their row is
+  // wider than at the tips, so it meets the slot's end with the fingertip
+  // some 25 mm short of it; behind the panel nothing stops them. The drag
+  // goes most of the way (past y -230), stops with the fingertip short of
+  // the end (above -290), and keeps only free steps.
+  DragInSlot s;
+  const Eigen::Vector3d p_N(650, -320, 1100);
+  const Eigen::VectorXd q0 = s.start({650, -160, 1100});
+  ASSERT_EQ(q0.size(), s.w.q.size()) << "the IK did not put the hand in the slot";
+  const std::vector<Eigen::VectorXd> dragged = s.drag(q0, p_N);
+  ASSERT_FALSE(dragged.empty());
+  const Eigen::Vector3d tip = s.w.eval->framePosition(dragged.back(), s.hand.end_effector);
+  EXPECT_LT(tip.y(), -230.0) << "stopped early at " << tip.transpose();
+  EXPECT_GT(tip.y(), -290.0) << "went through the slot's end: " << tip.transpose();
+  std::vector<Eigen::VectorXd> motion = {q0};
+  motion.insert(motion.end(), dragged.begin(), dragged.end());
+  EXPECT_EQ(denseCheck(*s.w.eval, motion, 1.0, -5.0).first_bad, motion.size());
+}
+
 }  // namespace
 }  // namespace narrowgap

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -142,5 +143,29 @@ struct StepDistances {
 };
 StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb,
                             double step_mm, double obstacle_bound, double self_bound, double self_contact_mm);
+
+// Section 4.2's last improvement: from q (the trimmed insertion's last
+// configuration), drag the fingertip on toward p_N with collision avoidance
+// on, so that it goes as deep as it can. Each step aims at most step_mm
+// further toward p_N itself, not only along the insertion, so that a shifted
+// sample that ended beside p_N is brought back sideways; it first tries
+// holding the hand's orientation (turn = false), then letting it turn. A step
+// is kept when `solve` reached its target, the fingertip came at least 0.1 mm
+// nearer p_N, and `allowed(q, q_new)` (the caller's dense check) passes; a
+// refused step halves the step length, a kept one grows it by half, between
+// the bounds, for at most max_steps steps. Returns the configurations kept,
+// in order (none when the first step is refused at the least length).
+struct DragSteps {
+  double step_mm = 4.0;
+  double min_step_mm = 0.5;
+  double max_step_mm = 8.0;
+  int max_steps = 80;
+};
+using DragSolve =
+    std::function<std::optional<Eigen::VectorXd>(const Eigen::VectorXd& q, const Eigen::Vector3d& target, bool turn)>;
+using StepAllowed = std::function<bool(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb)>;
+std::vector<Eigen::VectorXd> dragToward(PoseEvaluator& eval, int end_effector, const Eigen::VectorXd& q,
+                                        const Eigen::Vector3d& p_N, const DragSteps& steps, const DragSolve& solve,
+                                        const StepAllowed& allowed);
 
 }  // namespace narrowgap
