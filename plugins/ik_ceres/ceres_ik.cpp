@@ -198,7 +198,11 @@ IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
   full.orientation_length_mm = options_.orientation_length_mm;
   full.balance_sqrt = std::sqrt(options_.balance_weight);
   full.repulsive_scale = options_.obstacle_scale;
+  full.self_scale = options_.self_collision_scale;
   full.distance_floor_mm = options_.distance_floor_mm;
+  // The final stages trade comfort, balance and the obstacles' potential for
+  // the targets, not the body's own: an arm pressed into the thigh to meet a
+  // target is a false reach (the planner's dense check refuses it).
   IkWeights final_stage = full;
   final_stage.comfort_scale *= options_.final_stage_scale;
   final_stage.balance_sqrt *= std::sqrt(options_.final_stage_scale);

@@ -14,6 +14,8 @@ CeresIkOptions CeresIkOptions::fromPluginOptions(const PluginOptions& options) {
       options.getInRange<double>("orientation_length_mm", d.orientation_length_mm, 1.0e-3, 1.0e6);
   o.balance_weight = options.getInRange<double>("balance_weight", d.balance_weight, 0.0, 1.0e12);
   o.obstacle_scale = options.getInRange<double>("obstacle_scale", d.obstacle_scale, 0.0, 1.0e12);
+  o.self_collision_scale =
+      options.getInRange<double>("self_collision_scale", d.self_collision_scale, 0.0, 1.0e12);
   o.distance_floor_mm = options.getInRange<double>("distance_floor_mm", d.distance_floor_mm, 1.0e-3, 100.0);
   o.self_collision_slots = options.getInRange<int>("self_collision_slots", d.self_collision_slots, 0, 1000);
   o.soft_relative_tolerance =
@@ -35,8 +37,8 @@ CeresIkOptions CeresIkOptions::fromPluginOptions(const PluginOptions& options) {
   o.gradient_tolerance = options.getInRange<double>("gradient_tolerance", d.gradient_tolerance, 0.0, kInf);
   o.parameter_tolerance = options.getInRange<double>("parameter_tolerance", d.parameter_tolerance, 0.0, kInf);
   options.rejectUnknown({"max_iterations", "target_weight", "orientation_length_mm", "balance_weight",
-                         "obstacle_scale", "distance_floor_mm", "self_collision_slots", "soft_relative_tolerance",
-                         "first_stage_iterations", "final_stage_scale", "linear_solver",
+                         "obstacle_scale", "self_collision_scale", "distance_floor_mm", "self_collision_slots",
+                         "soft_relative_tolerance", "first_stage_iterations", "final_stage_scale", "linear_solver",
                          "warm_trust_region_radius", "warm_start_position_mm", "warm_start_orientation_rad",
                          "cold_trust_region_radius", "function_tolerance", "gradient_tolerance",
                          "parameter_tolerance"});

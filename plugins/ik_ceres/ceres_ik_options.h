@@ -30,6 +30,13 @@ struct CeresIkOptions {
   // Multiplies eta of the repulsive potential (Eq. 3) for obstacles and for
   // self-collision pairs: 1 keeps the paper's scaling relative to comfort.
   double obstacle_scale = 1.0;
+  // Multiplies eta for the self-collision pairs instead, in every stage: the
+  // body's own shapes are not traded for target precision. 1e4 makes the
+  // potential's slope below distance_floor_mm 100 per mm, as the target's
+  // (sqrt(target_weight)), so 1 mm into the thigh costs as 1 mm off the
+  // target; at 1 (the obstacles' scale) the forearm went 5 mm into the thigh
+  // to reach a fitting at knee height (configs/studies/compression_fitting).
+  double self_collision_scale = 1.0e4;
   // Distances below this are continued linearly (mm), so that a touching or
   // penetrating shape is still pushed out with a finite gradient.
   double distance_floor_mm = 1.0;

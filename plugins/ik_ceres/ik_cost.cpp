@@ -143,11 +143,11 @@ void IkCost::update(const double* x) const {
   }
 }
 
-double IkCost::repulsive(double d_mm, double* slope) const {
+double IkCost::repulsive(double d_mm, double scale, double* slope) const {
   const double d_star = problem_->repulsive.d_star_mm;
   *slope = 0.0;
   if (!(d_mm < d_star) || d_star <= 0.0) return 0.0;
-  const double s = std::sqrt(std::max(0.0, problem_->repulsive.eta * weights_.repulsive_scale));
+  const double s = std::sqrt(std::max(0.0, problem_->repulsive.eta * scale));
   const double floor_mm = std::min(weights_.distance_floor_mm, 0.5 * d_star);
   if (d_mm >= floor_mm) {
     *slope = -s / (d_mm * d_mm);
@@ -236,7 +236,7 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals, double
     if (it == layout_.avoid.end()) continue;
     const int row = layout_.obstacle_row + static_cast<int>(it - layout_.avoid.begin());
     double slope = 0.0;
-    const double r = repulsive(sd.distance_mm, &slope);
+    const double r = repulsive(sd.distance_mm, weights_.repulsive_scale, &slope);
     if (r <= residuals[row]) continue;  // keep the nearest obstacle if a backend reports several
     residuals[row] = r;
     if (jac) {
@@ -249,7 +249,7 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals, double
     const ShapeDistance& sd = self_out_[self_order_[slot]];
     const int row = layout_.self_row + static_cast<int>(slot);
     double slope = 0.0;
-    residuals[row] = repulsive(sd.distance_mm, &slope);
+    residuals[row] = repulsive(sd.distance_mm, weights_.self_scale, &slope);
     if (jac) {
       // Moving shape a's witness along n separates the pair, moving b's along n closes it.
       pointJacobian(model_, data_, model_.body.shapes[sd.shape].link, sd.p_W_shape, J3_);

@@ -58,7 +58,8 @@ struct IkWeights {
   double orientation_length_mm = 100.0;
   double comfort_scale = 1.0;       // multiplies sqrt(comfort_weight)
   double balance_sqrt = 1.0;        // per mm
-  double repulsive_scale = 1.0;     // multiplies eta
+  double repulsive_scale = 1.0;     // multiplies eta, for obstacles
+  double self_scale = 1.0;          // multiplies eta, for self-collision pairs
   double distance_floor_mm = 1.0;
 };
 
@@ -79,7 +80,7 @@ class IkCost final : public ceres::CostFunction {
   // Forward kinematics and distance queries at x, skipped when x is the point
   // of the previous evaluation.
   void update(const double* x) const;
-  double repulsive(double d_mm, double* slope) const;
+  double repulsive(double d_mm, double scale, double* slope) const;
 
   const ManikinModel& model_;
   IkLayout layout_;

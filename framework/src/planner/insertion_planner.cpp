@@ -53,6 +53,16 @@ std::string mmText(double value) {
   return buffer;
 }
 
+// Which part of the hand, or which link, a body shape is.
+std::string shapePart(const RigidHand& hand, const ManikinModel& model, int shape) {
+  for (std::size_t k = 0; k < hand.shapes.size(); ++k) {
+    if (hand.shapes[k] == shape) return hand.part[k];
+  }
+  return shape >= 0 && shape < static_cast<int>(model.body.shapes.size()) ? model.body.shapes[shape].link_name
+                                                                         : "body";
+}
+
+
 // The best insertion found at one angle.
 struct AngleCandidate {
   int angle_index = -1;
@@ -196,11 +206,13 @@ class AngleSearch {
       out.report.p_T_index = static_cast<int>(*k_T);
       best.trace.clear();
       q_T = traceTo(*k_T, theta_rad, best.trace, out.report);
-      if (!q_T || approachFree(best.trace)) break;
+      if (!q_T) break;
+      const std::optional<std::string> contact = approachContact(best.trace);
+      if (!contact) break;
       q_T.reset();
       out.report.stop = AngleStop::kApproach;
-      out.report.note = "the approach to the opening touched an obstacle from each of " +
-                        std::to_string(attempt + 1) + " p_T tried, the last at waypoint " + std::to_string(*k_T);
+      out.report.note = "the approach to the opening touched from each of " + std::to_string(attempt + 1) +
+                        " p_T tried; from the last, at waypoint " + std::to_string(*k_T) + ", " + *contact;
       if (*k_T <= kApproachBackoff) break;
       scan_from = *k_T - kApproachBackoff;
     }
@@ -270,13 +282,21 @@ class AngleSearch {
   // farther out: the queries are bounded at contact, and the states are
   // kApproachCheckStepMm apart (the chosen motion is checked at
   // dense_step_mm before it is kept).
-  bool approachFree(const std::vector<Eigen::VectorXd>& trace) {
+  // Returns what touched, in a designer's words, or nothing when it is free.
+  std::optional<std::string> approachContact(const std::vector<Eigen::VectorXd>& trace) {
     for (std::size_t k = shared_length_; k < trace.size(); ++k) {
       const StepDistances d = stepDistances(evaluator_, &trace[k - 1], trace[k], kApproachCheckStepMm, 0.0,
                                             0.0, opt_.self_contact_mm);
-      if (d.obstacle_mm <= 0.0 || d.self_mm <= opt_.self_contact_mm) return false;
+      if (d.obstacle_mm <= 0.0) {
+        return "the " + shapePart(rigid_, model_, d.obstacle_contact.shape) + " touched '" +
+               obstacleName(d.obstacle_contact.obstacle) + "' (" + mmText(-d.obstacle_mm) + " mm deep)";
+      }
+      if (d.self_mm <= opt_.self_contact_mm) {
+        return "the " + shapePart(rigid_, model_, d.self_contact.shape) + " touched the manikin's own " +
+               shapePart(rigid_, model_, d.self_contact.obstacle) + " (" + mmText(-d.self_mm) + " mm deep)";
+      }
     }
-    return true;
+    return std::nullopt;
   }
 
   // The part of Fig. 4, lines 3-12 that every roll angle shares: the
@@ -584,15 +604,6 @@ class AngleSearch {
   Counters counters_;
 };
 
-// Which part of the hand, or which link, a body shape is.
-std::string shapePart(const AngleSearch& search, const ManikinModel& model, int shape) {
-  const RigidHand& hand = search.rigid();
-  for (std::size_t k = 0; k < hand.shapes.size(); ++k) {
-    if (hand.shapes[k] == shape) return hand.part[k];
-  }
-  return shape >= 0 && shape < static_cast<int>(model.body.shapes.size()) ? model.body.shapes[shape].link_name
-                                                                         : "body";
-}
 
 // Section 4.2, last paragraphs: remove every configuration from the first one
 // in collision to the end, then drag the fingertip on toward p_N with
@@ -619,9 +630,9 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   if (check.first_bad < m.configurations.size()) {
     const Eigen::Vector3d tip = eval.framePosition(m.configurations[check.first_bad], hand.end_effector);
     m.first_contact_depth_mm = (tip - c.p_T).dot(direction);
-    m.first_contact_shape = shapePart(search, model, check.contact.shape);
+    m.first_contact_shape = shapePart(search.rigid(), model, check.contact.shape);
     m.first_contact_self = check.bad_is_self;
-    m.first_contact_obstacle = check.bad_is_self ? "the manikin's own " + shapePart(search, model, check.contact.obstacle)
+    m.first_contact_obstacle = check.bad_is_self ? "the manikin's own " + shapePart(search.rigid(), model, check.contact.obstacle)
                                                  : search.obstacleName(check.contact.obstacle);
     m.first_contact_point_W = check.contact.p_W_obstacle;
   }
@@ -744,8 +755,12 @@ std::string searchFailure(const std::vector<AngleReport>& angles, std::size_t co
     }
     sep = "; ";
   }
+  // One angle's note stands for its kind, and says which angle it is.
+  const auto at = [](const AngleReport& a) {
+    return " (theta " + std::to_string(static_cast<int>(std::lround(a.theta_deg))) + " deg)";
+  };
   if (aligned > 0) {
-    why += sep + std::to_string(aligned) + of + ": " + example_aligned->note;
+    why += sep + std::to_string(aligned) + of + ": " + example_aligned->note + at(*example_aligned);
     sep = "; ";
   }
   if (blocked_lines > 0) {
@@ -753,7 +768,7 @@ std::string searchFailure(const std::vector<AngleReport>& angles, std::size_t co
     sep = "; ";
   }
   if (ik > 0) {
-    why += sep + std::to_string(ik) + of + " (IK failures decided these): " + example_ik->note;
+    why += sep + std::to_string(ik) + of + " (IK failures decided these): " + example_ik->note + at(*example_ik);
     sep = "; ";
   }
   if (unseen > 0) why += sep + std::to_string(unseen) + of + ": no waypoint sees p_G";

@@ -182,14 +182,7 @@ std::vector<StudyOnStack> everyStudyOnEveryStack() {
   std::vector<StudyOnStack> out;
   for (const char* study : {"engine_bay_pipes", "compression_fitting", "headlight_bulb"}) {
     for (const char* collision : {"fcl", "ode"}) {
-      for (const char* ik : {"ceres", "gradient"}) {
-        // Known and open: on compression_fitting, ceres's self-collision
-        // avoidance lets the forearm some 20 mm into the thigh on the way to
-        // the opening, which the self-contact check now refuses (the plan
-        // it gave before went through the body). gradient plans it.
-        if (std::string(study) == "compression_fitting" && std::string(ik) == "ceres") continue;
-        out.push_back({study, collision, ik});
-      }
+      for (const char* ik : {"ceres", "gradient"}) out.push_back({study, collision, ik});
     }
   }
   return out;
