@@ -1,9 +1,10 @@
-// `narrowgap compare STUDY.yaml --stacks a/b/c,d/e/f [--runs N] [--out DIR] [--set KEY=VALUE ...]`
+// `narrowgap compare STUDY.yaml --stacks a/b/c,d/e/f [--runs N] [--out DIR] [--force] [--set KEY=VALUE ...]`
 #include <iostream>
 #include <memory>
 #include <unistd.h>
 
 #include "commands.h"
+#include "narrowgap/interrupt.h"
 #include "narrowgap/planner/study_runner.h"
 
 namespace narrowgap::cli {
@@ -16,16 +17,19 @@ struct CompareArguments {
   std::vector<std::string> stacks;
   int runs = 1;
   std::string out;
+  bool force = false;
   bool quiet = false;
 };
 
 int compareCommand(const CompareArguments& args) {
+  installInterruptHandlers();
   const Study study = loadStudyFile(args.study_file, args.overrides);
   const PluginRegistry registry = PluginRegistry::discoverDefault();
   CompareSettings settings;
   settings.stacks = args.stacks;
   settings.runs = args.runs;
   settings.output_dir = resolveOutputDir(study, args.out);
+  settings.force = args.force;
   settings.quiet = args.quiet;
   settings.log = &std::cout;
   settings.progress = &std::cerr;
@@ -45,8 +49,12 @@ Subcommand addCompareCommand(CLI::App& parent) {
       ->delimiter(',')
       ->type_name("STACKS");
   app->add_option("--runs", args->runs, "Seeds per stack: seed, seed + 1, ...")->check(CLI::Range(1, 1000000))->type_name("N");
-  app->add_option("--out", args->out, "Output folder (default: the study's output.dir, else out/<study name>)")
+  app->add_option("--out", args->out,
+                  "Output folder (default: the study's output.dir, else out/<study name>); it must be new, empty "
+                  "or an earlier narrowgap comparison")
       ->type_name("DIR");
+  app->add_flag("--force", args->force,
+                "Write into a folder that holds other files too (narrowgap replaces only files it wrote itself)");
   app->add_flag("--quiet,-q", args->quiet, "No progress bar, no per-run lines, no table");
   return {app, [args] { return compareCommand(*args); }};
 }

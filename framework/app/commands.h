@@ -44,7 +44,9 @@ Study loadStudyFile(const std::string& study_file, const std::vector<std::string
 // of each entry when one does not (the creation calls cannot know the line).
 void requireStackPlugins(const Study& study, const PluginRegistry& registry);
 
-// --out if given, else the study's output.dir, else out/<study name>.
+// --out if given, else the study's output.dir, else out/<study name> ("~"
+// expanded to $HOME). A study name that is not one plain folder name is bad
+// input (InputError).
 std::filesystem::path resolveOutputDir(const Study& study, const std::string& out_flag);
 
 }  // namespace narrowgap::cli

@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <system_error>
 
 #include "commands.h"
@@ -30,10 +31,29 @@ void requireStackPlugins(const Study& study, const PluginRegistry& registry) {
   registry.require(PluginKind::kPlanner, study.stack.planner.plugin, study.stack.planner.where);
 }
 
+namespace {
+
+// "~" and "~/..." name the home folder, as in a shell (a study's output.dir,
+// or a quoted --out, reaches us unexpanded).
+std::filesystem::path expandHome(const std::string& path) {
+  if (path != "~" && path.rfind("~/", 0) != 0) return path;
+  const char* home = std::getenv("HOME");
+  if (home == nullptr || *home == '\0') return path;
+  return std::filesystem::path(home) / path.substr(path.size() > 1 ? 2 : 1);
+}
+
+}  // namespace
+
 std::filesystem::path resolveOutputDir(const Study& study, const std::string& out_flag) {
-  if (!out_flag.empty()) return out_flag;
-  if (study.output_dir && !study.output_dir->empty()) return *study.output_dir;
+  if (!out_flag.empty()) return expandHome(out_flag);
+  if (study.output_dir && !study.output_dir->empty()) return expandHome(study.output_dir->string());
   const std::string name = study.name.empty() ? study.file.stem().string() : study.name;
+  // The name becomes one folder under out/: never "..", ".", or a path.
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) {
+    throw InputError(study.file.string(), 0, "study",
+                     "the study's name '" + name + "' cannot name its result folder out/<name> (it must not be empty, "
+                     "'.' or '..', nor contain '/'); rename the study, or give output.dir or --out");
+  }
   return std::filesystem::path("out") / name;
 }
 

@@ -17,13 +17,42 @@ struct CliResult {
 // Environment changes for the child: a value sets the variable, nullopt unsets it.
 using EnvChanges = std::map<std::string, std::optional<std::string>>;
 
-// Runs `program` with `args`. NARROWGAP_PLUGIN_PATH is unset unless `env` sets it.
-CliResult runProgram(const std::string& program, const std::vector<std::string>& args, const EnvChanges& env = {});
+// Runs `program` with `args`, in `cwd` when given. NARROWGAP_PLUGIN_PATH is
+// unset unless `env` sets it.
+CliResult runProgram(const std::string& program, const std::vector<std::string>& args, const EnvChanges& env = {},
+                     const std::filesystem::path& cwd = {});
 
 // Runs the built `narrowgap` (NARROWGAP_CLI).
-inline CliResult runCli(const std::vector<std::string>& args, const EnvChanges& env = {}) {
-  return runProgram(NARROWGAP_CLI, args, env);
+inline CliResult runCli(const std::vector<std::string>& args, const EnvChanges& env = {},
+                        const std::filesystem::path& cwd = {}) {
+  return runProgram(NARROWGAP_CLI, args, env, cwd);
 }
+
+// A child still running, to send it signals: its stdout and stderr are read
+// as they come.
+class RunningProgram {
+ public:
+  RunningProgram(const std::string& program, const std::vector<std::string>& args, const EnvChanges& env = {},
+                 const std::filesystem::path& cwd = {});
+  ~RunningProgram();  // kills the child if it still runs
+  RunningProgram(const RunningProgram&) = delete;
+  RunningProgram& operator=(const RunningProgram&) = delete;
+
+  // Reads until the output so far contains `text`; false when the child ended
+  // first or `guard_s` passed (a guard against a hung test, not a timing check).
+  bool waitFor(const std::string& text, double guard_s = 300.0);
+  void signal(int signal_number);
+  // Reads the rest and waits for the end.
+  CliResult finish();
+  const std::string& output() const { return output_; }
+
+ private:
+  bool readSome(int timeout_ms);  // false at end of output
+  int pid_ = -1;
+  int fd_ = -1;
+  bool ended_ = false;
+  std::string output_;
+};
 
 // The fixture plugin folders, colon-separated, for NARROWGAP_PLUGIN_PATH.
 std::string fixturePluginPath();

@@ -13,6 +13,8 @@
 
 #include "benchmark_log.h"
 #include "narrowgap/error.h"
+#include "narrowgap/interrupt.h"
+#include "narrowgap/planner/output_folder.h"
 #include "narrowgap/planner/progress.h"
 #include "narrowgap/planner/study_runner.h"
 #include "narrowgap/report/html_report.h"
@@ -81,16 +83,20 @@ std::string cell(const json& stats, int precision) {
   return s.str();
 }
 
-// Written beside and renamed over, so that no reader sees half a file.
-void writeAtomically(const std::filesystem::path& file, const std::string& text) {
-  std::filesystem::path partial = file;
-  partial += ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + partial.string());
+// What a stop leaves: the runs finished, each in its folder, and no table.
+[[noreturn]] void stopWithFinished(const Interrupted& stop, const std::vector<StackRun>& rows, int all_runs,
+                                   const fs::path& dir) {
+  std::string text = stop.what();
+  text += "; finished " + std::to_string(rows.size()) + " of " + std::to_string(all_runs) + " runs";
+  if (!rows.empty()) {
+    text += " (";
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      text += (i ? ", " : "") + rows[i].stack + " seed " + std::to_string(rows[i].seed) + " " + rows[i].status;
+    }
+    text += "), each in its folder under " + dir.string();
   }
-  std::filesystem::rename(partial, file);
+  text += "; the table (comparison.json, .csv, .log, .html) was not written";
+  throw Interrupted(stop.signalNumber(), text);
 }
 
 std::string isoTimeNow() {
@@ -117,6 +123,7 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
     registry.require(PluginKind::kPlanner, s.planner, "--stacks");
   }
   std::ostream* log = settings.quiet ? nullptr : settings.log;
+  const OutputFolder folder = openCompareFolder(settings.output_dir, settings.force);
 
   const auto started = std::chrono::steady_clock::now();
   const std::string started_at = isoTimeNow();
@@ -129,16 +136,26 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
   ProgressBar bar(settings.progress_terminal ? nullptr : progress, false, "compare runs");
   const int all_runs = static_cast<int>(stacks.size()) * settings.runs;
   int runs_done = 0;
+  const auto stopIfAsked = [&](const char* during) {
+    if (!interruptRequested()) return;
+    try {
+      throwIfInterrupted(during);
+    } catch (const Interrupted& stop) {
+      stopWithFinished(stop, rows, all_runs, settings.output_dir);
+    }
+  };
   for (const StackName& stack : stacks) {
     std::vector<double> times, depths, goal_clearances, min_clearances;
     int successes = 0;
     for (int r = 0; r < settings.runs; ++r) {
+      stopIfAsked("compare, between runs");
       const std::uint64_t seed = study.parameters.seed + static_cast<std::uint64_t>(r);
       const Study s = withStack(study, stack, seed);
       RunSettings run;
       run.output_dir = settings.output_dir / stack.folder() / ("seed" + std::to_string(seed));
       run.progress = progress;
       run.progress_terminal = settings.progress_terminal;
+      run.force = settings.force;
       run.progress_label = "run " + std::to_string(runs_done + 1) + "/" + std::to_string(all_runs) + " " + stack.label() +
                            " seed " + std::to_string(seed) + ": ";
       StackRun row;
@@ -158,6 +175,8 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
         row.min_clearance_mm = number(result, "min_signed_distance");
       } catch (const InputError&) {
         throw;
+      } catch (const Interrupted& stop) {
+        stopWithFinished(stop, rows, all_runs, settings.output_dir);
       } catch (const std::exception& e) {
         row.reason = e.what();
       }
@@ -183,12 +202,14 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
                      {"min_clearance", statsJson(min_clearances)}});
   }
 
-  std::filesystem::create_directories(settings.output_dir);
   json runs = json::array();
   std::ostringstream csv;
   csv << "stack,seed,status,time_s,insertion_depth,goal_clearance,min_clearance,reason\n";
   const auto opt = [](const std::optional<double>& v) { return v ? std::to_string(*v) : std::string(); };
+  std::vector<std::string> run_folders;
   for (const StackRun& r : rows) {
+    std::error_code ec;
+    run_folders.push_back(r.folder);
     runs.push_back({{"stack", r.stack},
                     {"seed", r.seed},
                     {"status", r.status},
@@ -198,8 +219,8 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
                     {"goal_clearance", r.goal_clearance_mm ? json(*r.goal_clearance_mm) : json(nullptr)},
                     {"min_clearance", r.min_clearance_mm ? json(*r.min_clearance_mm) : json(nullptr)},
                     {"result_dir", r.folder},
-                    {"report", fs::exists(settings.output_dir / r.folder / "report.html") ? json(r.folder + "/report.html")
-                                                                                           : json(nullptr)}});
+                    {"report", fs::exists(settings.output_dir / r.folder / "report.html", ec) ? json(r.folder + "/report.html")
+                                                                                               : json(nullptr)}});
     std::string reason = r.reason;
     std::replace(reason.begin(), reason.end(), '"', '\'');
     csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth_mm) << ','
@@ -217,10 +238,13 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
   writeOmplBenchmarkLog(benchmark_log, experiment, labels, rows);
 
   const json comparison = {{"study", study.name}, {"stacks", table}, {"runs", runs}};
-  writeAtomically(settings.output_dir / "comparison.json", comparison.dump(2) + "\n");
-  writeAtomically(settings.output_dir / "comparison.csv", csv.str());
-  writeAtomically(settings.output_dir / "comparison.log", benchmark_log.str());
-  writeAtomically(settings.output_dir / "comparison.html", comparisonHtml(comparison));
+  stopIfAsked("compare, before its table");
+  finishCompareFolder(folder,
+                      {{"comparison.json", comparison.dump(2) + "\n"},
+                       {"comparison.csv", csv.str()},
+                       {"comparison.log", benchmark_log.str()},
+                       {"comparison.html", comparisonHtml(comparison)}},
+                      run_folders);
 
   if (log) {
     std::ostringstream out;

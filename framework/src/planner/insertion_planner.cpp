@@ -11,6 +11,7 @@
 #include <random>
 #include <thread>
 
+#include "narrowgap/interrupt.h"
 #include "narrowgap/planner/gap_region.h"
 #include "narrowgap/planner/insertion_steps.h"
 #include "narrowgap/planner/pose_evaluator.h"
@@ -400,6 +401,7 @@ class AngleSearch {
     auto start = Clock::now();
     for (int i = 0; i < params_.n1; ++i) {
       for (int j = 0; j < params_.n2; ++j) {
+        if (interruptRequested()) return;  // the caller throws Interrupted
         ++out.report.attempts;
         const Eigen::Vector3d epsilon(shift(rng), shift(rng), shift(rng));
         const auto sample = sampleEndEffectorPositions(best.p_T, p_N, v, epsilon);
@@ -426,6 +428,7 @@ class AngleSearch {
                      [](const Valid& a, const Valid& b) { return a.least_mm > b.least_mm; });
     start = Clock::now();
     for (const Valid& sample : samples) {
+      if (interruptRequested()) return;  // the caller throws Interrupted
       // A bound without IK: the insertion's least distance is at most the
       // hand's own along the same segment (IK puts the hand within the
       // reached tolerance of those poses). Once the best touches nothing,
@@ -709,7 +712,7 @@ void parallelFor(int count, int threads, MakeWorker make_worker, Work work) {
   std::atomic<int> next{0};
   const auto loop = [&] {
     Worker worker = make_worker();
-    for (int i = next++; i < count; i = next++) work(worker, i);
+    for (int i = next++; i < count && !interruptRequested(); i = next++) work(worker, i);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(loop);
@@ -920,6 +923,7 @@ HandPlan planInsertion(const InsertionInputs& in) {
     }
   });
   plan.times.search_wall_s = secondsSince(search_start);
+  throwIfInterrupted("the wrist-angle search");
 
   std::vector<const AngleCandidate*> ranked;
   for (const AngleOutcome& o : outcomes) {
@@ -954,6 +958,7 @@ HandPlan planInsertion(const InsertionInputs& in) {
     w.search->counters() = {};
   });
   plan.times.improvement_s = secondsSince(improve_start);
+  throwIfInterrupted("the improvement of the best insertions");
   for (const Counters& c : improve_counters) addCounters(plan.counters, c);
 
   std::stable_partition(motions.begin(), motions.end(), [](const Motion& m) { return m.success(); });

@@ -1,13 +1,12 @@
 #include "narrowgap/planner/result_writer.h"
 
-#include <fstream>
 #include <iomanip>
 #include <numbers>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <sstream>
 
 #include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/planner/output_folder.h"
 #include "narrowgap/planner/pose_evaluator.h"
 #include "narrowgap/report/gltf_writer.h"
 #include "narrowgap/report/html_report.h"
@@ -142,12 +141,6 @@ json handSummary(const Study& study, const ManikinModel& model, const HandPlan& 
   return out;
 }
 
-void writeText(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
-
 std::string trajectoryCsv(const ManikinModel& model, Side side, const std::vector<Eigen::VectorXd>& motion,
                           PoseEvaluator& eval) {
   std::ostringstream csv;
@@ -185,9 +178,9 @@ std::vector<ViewerMotion> viewerMotions(const PreparedStudy& prepared, const Run
   return out;
 }
 
-// result.glb and report.html, from the same motions.
-void writeViews(const std::filesystem::path& dir, const Study& study, const PreparedStudy& prepared,
-                const RunRecord& record, const json& result, Side side, CollisionWorld& world) {
+// report.html and result.glb, from the same motions.
+void addViews(OutputFiles& files, const Study& study, const PreparedStudy& prepared, const RunRecord& record,
+              const json& result, Side side, CollisionWorld& world) {
   ViewerContent view;
   view.model = prepared.model.get();
   view.scene = prepared.scene.get();
@@ -197,7 +190,7 @@ void writeViews(const std::filesystem::path& dir, const Study& study, const Prep
   const auto waypoints = record.waypoints.find(side);
   if (waypoints != record.waypoints.end()) view.path_W = waypoints->second;
   view.gap = study.task.gap;
-  writeText(dir / "report.html", reportHtml(result, viewerJson(view)));
+  files.emplace_back("report.html", reportHtml(result, viewerJson(view)));
 
   GltfContent gltf;
   gltf.scene = view.scene;
@@ -205,7 +198,7 @@ void writeViews(const std::filesystem::path& dir, const Study& study, const Prep
   gltf.motion = view.motions.front().configurations;
   gltf.path_W = view.path_W;
   gltf.gap = view.gap;
-  writeText(dir / "result.glb", glbFile(gltf));
+  files.emplace_back("result.glb", glbFile(gltf));
 }
 
 }  // namespace
@@ -300,34 +293,22 @@ json resultJson(const Study& study, const PreparedStudy& prepared, const RunReco
 }
 
 void writeResultFolder(const std::filesystem::path& dir, const Study& study, const PreparedStudy& prepared,
-                       const RunRecord& record) {
-  namespace fs = std::filesystem;
-  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  fs::create_directories(parent);
-  std::random_device entropy;
-  const fs::path scratch = parent / ("." + dir.filename().string() + ".partial-" + std::to_string(entropy()));
-  fs::create_directories(scratch);
-  try {
-    const json result = resultJson(study, prepared, record);
-    writeText(scratch / "result.json", result.dump(2) + "\n");
-    std::vector<Eigen::VectorXd> motion;
-    Side side = prepared.hands.front();
-    if (record.chosen >= 0 && !record.hands[record.chosen].alternatives.empty()) {
-      side = record.hands[record.chosen].side;
-      motion = record.hands[record.chosen].alternatives.front().configurations;
-    }
-    auto world = prepared.backends.collision->clone();
-    PoseEvaluator eval(prepared.model, *world);
-    writeText(scratch / "trajectory.csv", trajectoryCsv(*prepared.model, side, motion, eval));
-    writeText(scratch / "study.effective.yaml", effectiveStudyYaml(study));
-    writeViews(scratch, study, prepared, record, result, side, *world);
-    fs::remove_all(dir);
-    fs::rename(scratch, dir);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(scratch, ignored);
-    throw;
+                       const RunRecord& record, bool force) {
+  OutputFiles files;  // in the order of outputFileNames(OutputKind::kRun)
+  const json result = resultJson(study, prepared, record);
+  files.emplace_back("result.json", result.dump(2) + "\n");
+  std::vector<Eigen::VectorXd> motion;
+  Side side = prepared.hands.front();
+  if (record.chosen >= 0 && !record.hands[record.chosen].alternatives.empty()) {
+    side = record.hands[record.chosen].side;
+    motion = record.hands[record.chosen].alternatives.front().configurations;
   }
+  auto world = prepared.backends.collision->clone();
+  PoseEvaluator eval(prepared.model, *world);
+  files.emplace_back("trajectory.csv", trajectoryCsv(*prepared.model, side, motion, eval));
+  files.emplace_back("study.effective.yaml", effectiveStudyYaml(study));
+  addViews(files, study, prepared, record, result, side, *world);
+  writeOutputFiles(dir, OutputKind::kRun, files, force);
 }
 
 }  // namespace narrowgap

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "narrowgap/error.h"
+#include "narrowgap/interrupt.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/planner/insertion_planner.h"
 #include "narrowgap/planner/path_resampling.h"
@@ -111,6 +112,7 @@ void validateStudy(const Study& study, const PluginRegistry& registry) { prepare
 RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const RunSettings& settings) {
   const auto start = Clock::now();
   PreparedStudy prepared = prepareStudy(study, registry);
+  throwIfInterrupted("the setup");
   RunRecord record;
   record.timing_s["setup"] = secondsSince(start);
   std::ostream* log = settings.quiet ? nullptr : settings.log;
@@ -146,6 +148,7 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
     request.time_limit_s = kSpherePathGuardS;
     const auto path_start = Clock::now();
     PathResult path = prepared.backends.planner->plan(request, *prepared.backends.collision);
+    throwIfInterrupted("the sphere path's planning");
     path_time += secondsSince(path_start);
     const bool solved = path.solved();
     record.sphere_paths[side] = path;
@@ -192,7 +195,8 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
   record.timing_s["angle_search_wall"] = stage_sum.search_wall_s;
   record.timing_s["total"] = secondsSince(start);
 
-  writeResultFolder(settings.output_dir, study, prepared, record);
+  throwIfInterrupted("the last stage");
+  writeResultFolder(settings.output_dir, study, prepared, record, settings.force);
   if (log) printSummary(*log, study, prepared, record, settings.output_dir);
   return RunOutcome{success ? RunStatus::kSuccess : RunStatus::kNoPlan, record.reason, settings.output_dir};
 }

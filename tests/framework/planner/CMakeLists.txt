@@ -25,3 +25,12 @@ narrowgap_add_test(planner_insertion_steps_test
   LIBRARIES narrowgap::framework
   LABELS unit)
 add_dependencies(planner_insertion_steps_test narrowgap_collision_fcl)
+
+# Output folders (never remove what narrowgap did not write) and stops by
+# SIGINT/SIGTERM asked for in the middle of a run or a compare.
+narrowgap_add_test(planner_output_folder_test
+  SOURCES output_folder_test.cpp
+  LIBRARIES narrowgap::framework nlohmann_json::nlohmann_json
+  LABELS unit)
+target_compile_definitions(planner_output_folder_test PRIVATE NARROWGAP_TEST_VERSION="${PROJECT_VERSION}")
+add_dependencies(planner_output_folder_test narrowgap_collision_fcl narrowgap_ik_gradient narrowgap_planner_ompl)

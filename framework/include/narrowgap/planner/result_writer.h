@@ -1,7 +1,8 @@
 // The result folder of a run (the contract of STUDY_FORMAT.md): result.json,
 // trajectory.csv, study.effective.yaml, and for people report.html and
-// result.glb (framework/src/report), written to a scratch folder and moved
-// into place whole, so a failed run never leaves half a result.
+// result.glb (framework/src/report), with its marker .narrowgap-result. Put on
+// disk by writeOutputFiles (output_folder.h): only where narrowgap may write,
+// whole or not at all, removing nothing it did not write.
 #pragma once
 
 #include <filesystem>
@@ -35,8 +36,10 @@ struct RunRecord {
 // The result.json document.
 nlohmann::json resultJson(const Study& study, const PreparedStudy& prepared, const RunRecord& record);
 
-// Writes the folder `dir` (replacing an earlier result there).
+// Writes the folder `dir`, replacing an earlier result there. Throws
+// OutputError (exit status 2) where `dir` is not narrowgap's to write (see
+// checkOutputFolder; `force` as --force) or the system refuses.
 void writeResultFolder(const std::filesystem::path& dir, const Study& study, const PreparedStudy& prepared,
-                       const RunRecord& record);
+                       const RunRecord& record, bool force = false);
 
 }  // namespace narrowgap

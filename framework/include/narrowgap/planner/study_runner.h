@@ -22,6 +22,7 @@ struct RunSettings {
   std::ostream* progress = nullptr;  // progress of the angle sweep (standard error); null for none
   bool progress_terminal = false;    // `progress` is a terminal: a bar redrawn in place, else plain lines
   std::string progress_label;        // put before each progress line, e.g. the compare run
+  bool force = false;                // --force: write beside files narrowgap did not write (output_folder.h)
 };
 
 struct RunOutcome {
@@ -38,7 +39,9 @@ void validateStudy(const Study& study, const PluginRegistry& registry);
 
 // Validates, plans and writes the result folder (result.json, trajectory.csv,
 // study.effective.yaml, result.glb, report.html). Throws InputError for bad input, before anything is
-// written; "no plan" is an outcome, with its reason in the result folder.
+// written, OutputError (an InputError) when the folder is not narrowgap's to write or cannot be written, and
+// Interrupted (interrupt.h) when SIGINT or SIGTERM stopped it, writing nothing; "no plan" is an outcome,
+// with its reason in the result folder.
 RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const RunSettings& settings);
 
 struct CompareSettings {
@@ -49,10 +52,12 @@ struct CompareSettings {
   std::ostream* log = nullptr;       // the table is printed here
   std::ostream* progress = nullptr;  // progress over the runs and their angle sweeps; null for none
   bool progress_terminal = false;    // as in RunSettings
+  bool force = false;                // as in RunSettings
 };
 
 // Runs the study on each stack, `runs` seeds each, and writes the table.
-// Throws InputError for a malformed stack name or an unknown plugin.
+// Throws InputError for a malformed stack name or an unknown plugin, OutputError as runStudy, and
+// Interrupted naming the runs that were finished (their folders stay; the table is not written).
 void compareStacks(const Study& study, const PluginRegistry& registry, const CompareSettings& settings);
 
 }  // namespace narrowgap
