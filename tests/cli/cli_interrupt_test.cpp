@@ -20,11 +20,11 @@ using ::testing::Not;
 
 fs::path defaultStudy() { return fs::path(NARROWGAP_SOURCE_DIR) / "configs" / "studies" / "engine_bay_pipes.yaml"; }
 
-// The paper's parameters on one thread: seconds of search after the first
-// progress line, so the signal lands in the middle of it.
+// The paper's parameters with 91 roll angles, on one thread: seconds of
+// search after the first progress line, so the signal lands in the middle.
 std::vector<std::string> slowArgs(const std::string& command, const fs::path& out) {
   std::vector<std::string> args = {command, defaultStudy().string(), "--out", out.string(), "--set",
-                                   "parameters.threads=1"};
+                                   "parameters.threads=1", "--set", "parameters.theta_step=2"};
   if (command == "compare") args.insert(args.end(), {"--stacks", "fcl/gradient/ompl", "--runs", "2"});
   return args;
 }

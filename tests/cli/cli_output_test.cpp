@@ -188,7 +188,7 @@ TEST(CliOutput, HomeIsRefusedWithItsFiles) {
   ScratchDir home;
   std::ofstream(home.path() / ".bashrc") << "# mine";
   fs::create_directories(home.path() / "Documents");
-  for (const std::string out : {"~", home.path().string(), "~/"}) {
+  for (const std::string& out : std::vector<std::string>{"~", home.path().string(), "~/"}) {
     const CliResult r = runCli(quickRun(out), {{"HOME", home.path().string()}});
     EXPECT_EQ(r.status, kBadInput) << out << ": " << r.output;
     EXPECT_THAT(r.output, HasSubstr("holds files narrowgap did not write (.bashrc, Documents/)")) << out;

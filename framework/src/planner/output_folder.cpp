@@ -201,12 +201,14 @@ std::string listNames(const fs::path& dir, const std::vector<std::string>& names
   return out;
 }
 
-// "out/x" or "out/x (that is /real/path)" when links or "." made them differ.
+// "out/x", or "out/x (that is /real/path)" where a link, "." or ".." made them differ.
 std::string folderName(const OutputFolder& f) {
   const std::string given = f.given.string();
   std::error_code ec;
-  const fs::path absolute = fs::absolute(f.given, ec).lexically_normal();
-  if (given == f.target.string() || absolute == f.target || absolute == f.target / "") return given;
+  fs::path absolute = fs::absolute(f.given, ec).lexically_normal();
+  if (!absolute.has_filename() && absolute.has_relative_path()) absolute = absolute.parent_path();
+  const bool dots = std::any_of(f.given.begin(), f.given.end(), [](const fs::path& p) { return p == "." || p == ".."; });
+  if (absolute == f.target && !dots) return given;
   return given + " (that is " + f.target.string() + ")";
 }
 
@@ -220,6 +222,12 @@ bool isPrefixOf(const fs::path& a, const fs::path& b) {
 }
 
 std::atomic<int> g_scratch_counter{0};
+
+// Swapped in whole by rename (beside the target), or written in place (inside it).
+bool writesBeside(const OutputFolder& f) {
+  return f.foreign.empty() && !f.holds_working_directory && f.target.has_filename() &&
+         f.target.parent_path() != f.target;
+}
 
 std::string scratchSuffix() {
   return std::to_string(::getpid()) + "-" + std::to_string(g_scratch_counter.fetch_add(1));
@@ -432,9 +440,34 @@ OutputFolder inspectOutputFolder(const fs::path& dir, OutputKind kind) {
   return f;
 }
 
+namespace {
+
+// Where the scratch folder will be made, or the nearest folder that exists on
+// the way there: a folder and its scratch are tried there before any work, so
+// that a read-only place, /proc or /sys is refused before planning, not after.
+void probeWritable(const OutputFolder& f) {
+  fs::path at = writesBeside(f) ? f.target.parent_path() : f.target;
+  std::error_code ec;
+  while (!fs::exists(fs::status(at, ec)) && at.has_relative_path()) at = at.parent_path();
+  if (!fs::is_directory(fs::status(at, ec))) return;  // makeFolder names what is in the way
+  const fs::path probe = at / (std::string(kInsideScratchPrefix) + "probe-" + std::to_string(::getpid()));
+  if (::mkdir(probe.c_str(), 0777) != 0) {
+    const int error = errno;
+    if (error == EEXIST) return;
+    throw OutputError(f.given, (at == f.target ? std::string("cannot write in it: ") : "cannot write in " + at.string() + ": ") +
+                                   systemReason(error));
+  }
+  ::rmdir(probe.c_str());
+}
+
+}  // namespace
+
 OutputFolder checkOutputFolder(const fs::path& dir, OutputKind kind, bool force) {
   OutputFolder f = inspectOutputFolder(dir, kind);
-  if (f.ours) return f;
+  if (f.ours) {
+    probeWritable(f);
+    return f;
+  }
   if (!force) {
     const auto marker = readMarker(f.target);
     const std::string what =
@@ -449,6 +482,7 @@ OutputFolder checkOutputFolder(const fs::path& dir, OutputKind kind, bool force)
   std::vector<std::string> names = outputFileNames(kind);
   names.push_back(kResultMarkerName);
   refuseCollisions(f, names);
+  probeWritable(f);
   return f;
 }
 
@@ -461,7 +495,7 @@ void writeOutputFiles(const fs::path& dir, OutputKind kind, const OutputFiles& f
   cleanStaleScratch(f, kind);
   const std::vector<std::string> old_files = ownFiles(f, kind);
   const fs::path parent = f.target.parent_path();
-  const bool swap = f.foreign.empty() && !f.holds_working_directory && f.target.has_filename() && parent != f.target;
+  const bool swap = writesBeside(f);
   if (swap) {
     makeFolder(f, parent);
   } else {

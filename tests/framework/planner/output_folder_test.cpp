@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <streambuf>
+#include <thread>
+#include <unistd.h>
 
 #include "narrowgap/interrupt.h"
 #include "narrowgap/planner/output_folder.h"
@@ -185,6 +187,50 @@ TEST(Interrupt, RequestThrowAndClear) {
   clearInterrupt();
   EXPECT_FALSE(interruptRequested());
   EXPECT_EQ(interruptExitStatus(SIGINT), 130);
+}
+
+// The watchdog: a step that never checks (a plugin call that does not return)
+// is cut off after the grace time, with the exit status of the signal; a
+// result being written (a WriteGuard alive) is finished first.
+TEST(InterruptDeathTest, TheWatchdogEndsAStepThatDoesNotStop) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        installInterruptHandlers(0.1);
+        std::raise(SIGINT);
+        for (;;) pause();
+      },
+      ::testing::ExitedWithCode(130), "interrupted by SIGINT; the step in progress did not stop within");
+  EXPECT_EXIT(
+      {
+        installInterruptHandlers(0.1);
+        std::raise(SIGTERM);
+        for (;;) pause();
+      },
+      ::testing::ExitedWithCode(143), "SIGTERM");
+}
+
+TEST(InterruptDeathTest, TheWatchdogWaitsForAResultBeingWritten) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  // The child runs this test again from its start: it names the file by its parent's pid.
+  const auto fileOf = [](long pid) { return fs::temp_directory_path() / ("narrowgap-watchdog-" + std::to_string(pid)); };
+  const fs::path file = fileOf(getpid());
+  fs::remove(file);
+  EXPECT_EXIT(
+      {
+        const fs::path file = fileOf(getppid());
+        installInterruptHandlers(0.05);
+        {
+          const WriteGuard writing;
+          std::raise(SIGINT);
+          std::this_thread::sleep_for(std::chrono::milliseconds(400));  // well past the grace time
+          writeFile(file, "complete");
+        }
+        for (;;) pause();
+      },
+      ::testing::ExitedWithCode(130), "");
+  EXPECT_EQ(readFile(file), "complete");
+  fs::remove(file);
 }
 
 // A stream that asks for a stop the first time something is written to it.
