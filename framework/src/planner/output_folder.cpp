@@ -80,6 +80,15 @@ std::optional<Marker> readMarker(const fs::path& dir) {
   return m;
 }
 
+// The names in `dir`, empty when it cannot be read (never throws).
+std::vector<std::string> namesIn(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) out.push_back(it->path().filename().string());
+  return out;
+}
+
 // open(2) and write(2), for the system's reason when it fails.
 void writeFile(const fs::path& file, const std::string& text) {
   const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
@@ -160,8 +169,7 @@ void cleanScratch(const fs::path& scratch, OutputKind kind) {
   if (const auto marker = readMarker(scratch)) {
     names = marker->files;
   } else {
-    for (const auto& entry : fs::directory_iterator(scratch, ec)) {
-      const std::string name = entry.path().filename().string();
+    for (const std::string& name : namesIn(scratch)) {
       if (!isKnownFile(name, kind)) return;  // not ours: left alone
       names.push_back(name);
     }
@@ -245,19 +253,17 @@ void cleanStaleScratch(const OutputFolder& f, OutputKind kind) {
   if (!f.target.has_filename() || parent == f.target) return;
   for (const char* what : {"partial", "old"}) {
     const std::string prefix = beside(f, what);
-    for (const auto& entry : fs::directory_iterator(parent, ec)) {
-      const std::string name = entry.path().filename().string();
+    for (const std::string& name : namesIn(parent)) {
       const auto pid = scratchPid(name, prefix);
-      if (!pid || processAlive(*pid) || !fs::is_directory(fs::symlink_status(entry.path(), ec))) continue;
-      cleanScratch(entry.path(), kind);
+      if (!pid || processAlive(*pid) || !fs::is_directory(fs::symlink_status(parent / name, ec))) continue;
+      cleanScratch(parent / name, kind);
     }
   }
   if (!f.exists) return;
-  for (const auto& entry : fs::directory_iterator(f.target, ec)) {
-    const std::string name = entry.path().filename().string();
+  for (const std::string& name : namesIn(f.target)) {
     const auto pid = scratchPid(name, kInsideScratchPrefix);
-    if (!pid || processAlive(*pid) || !fs::is_directory(fs::symlink_status(entry.path(), ec))) continue;
-    cleanScratch(entry.path(), kind);
+    if (!pid || processAlive(*pid) || !fs::is_directory(fs::symlink_status(f.target / name, ec))) continue;
+    cleanScratch(f.target / name, kind);
   }
 }
 
@@ -486,7 +492,19 @@ OutputFolder checkOutputFolder(const fs::path& dir, OutputKind kind, bool force)
   return f;
 }
 
-void writeOutputFiles(const fs::path& dir, OutputKind kind, const OutputFiles& files, bool force) {
+namespace {
+
+// Any filesystem_error that escaped the checks above is still an output error: exit 2, path and reason.
+template <typename Work>
+auto outputSide(const fs::path& dir, Work work) {
+  try {
+    return work();
+  } catch (const fs::filesystem_error& e) {
+    throw OutputError(e.path1().empty() ? dir : e.path1(), e.code().message());
+  }
+}
+
+void writeOutputFilesUnguarded(const fs::path& dir, OutputKind kind, const OutputFiles& files, bool force) {
   OutputFolder f = checkOutputFolder(dir, kind, force);
   std::vector<std::string> names;
   for (const auto& [name, text] : files) names.push_back(name);
@@ -521,7 +539,7 @@ void writeOutputFiles(const fs::path& dir, OutputKind kind, const OutputFiles& f
   }
 }
 
-OutputFolder openCompareFolder(const fs::path& dir, bool force) {
+OutputFolder openCompareFolderUnguarded(const fs::path& dir, bool force) {
   OutputFolder f = checkOutputFolder(dir, OutputKind::kCompare, force);
   const WriteGuard guard;
   cleanStaleScratch(f, OutputKind::kCompare);
@@ -541,7 +559,8 @@ OutputFolder openCompareFolder(const fs::path& dir, bool force) {
   return f;
 }
 
-void finishCompareFolder(const OutputFolder& f, const OutputFiles& table, const std::vector<std::string>& runs) {
+void finishCompareFolderUnguarded(const OutputFolder& f, const OutputFiles& table,
+                                  const std::vector<std::string>& runs) {
   std::vector<std::string> names;
   for (const auto& [name, text] : table) names.push_back(name);
   refuseCollisions(f, names);
@@ -552,6 +571,20 @@ void finishCompareFolder(const OutputFolder& f, const OutputFiles& table, const 
   const WriteGuard guard;
   for (const auto& [name, text] : table) replaceFile(f.target / name, text);
   writeMarker(f.target, Marker{OutputKind::kCompare, true, names, all_runs});
+}
+
+}  // namespace
+
+void writeOutputFiles(const fs::path& dir, OutputKind kind, const OutputFiles& files, bool force) {
+  outputSide(dir, [&] { writeOutputFilesUnguarded(dir, kind, files, force); });
+}
+
+OutputFolder openCompareFolder(const fs::path& dir, bool force) {
+  return outputSide(dir, [&] { return openCompareFolderUnguarded(dir, force); });
+}
+
+void finishCompareFolder(const OutputFolder& folder, const OutputFiles& table, const std::vector<std::string>& runs) {
+  outputSide(folder.given, [&] { finishCompareFolderUnguarded(folder, table, runs); });
 }
 
 }  // namespace narrowgap
