@@ -146,7 +146,8 @@ std::optional<long> scratchPid(const std::string& name, const std::string& prefi
   if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) return std::nullopt;
   const std::string rest = name.substr(prefix.size());
   const std::string digits = rest.substr(0, rest.find('-'));
-  if (digits.empty() || digits.size() > 18 || !std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) return std::nullopt;
+  const auto digit = [](unsigned char c) { return std::isdigit(c) != 0; };
+  if (digits.empty() || digits.size() > 18 || !std::all_of(digits.begin(), digits.end(), digit)) return std::nullopt;
   return std::stol(digits);
 }
 
@@ -177,6 +178,13 @@ void cleanScratch(const fs::path& scratch, OutputKind kind) {
   removeOwnFiles(scratch, names);
 }
 
+// "result.json" for "result.json.partial" (a file being replaced).
+std::optional<std::string> partialOf(const std::string& name) {
+  constexpr std::size_t n = sizeof ".partial" - 1;
+  if (name.size() <= n || name.compare(name.size() - n, n, ".partial") != 0) return std::nullopt;
+  return name.substr(0, name.size() - n);
+}
+
 // An unmarked result folder of an older narrowgap: only its file names, and a
 // result.json (comparison.json) with the keys it always wrote.
 bool isLegacyResult(const fs::path& dir, const std::vector<std::string>& entries, OutputKind kind) {
@@ -186,8 +194,7 @@ bool isLegacyResult(const fs::path& dir, const std::vector<std::string>& entries
   for (const std::string& name : entries) {
     if (isKnownFile(name, kind)) continue;
     if (kind == OutputKind::kCompare && fs::is_directory(fs::symlink_status(dir / name, ec))) continue;
-    const std::string base = name.size() > 8 && name.substr(name.size() - 8) == ".partial" ? name.substr(0, name.size() - 8) : "";
-    if (!base.empty() && isKnownFile(base, kind)) continue;
+    if (partialOf(name) && isKnownFile(*partialOf(name), kind)) continue;
     return false;
   }
   if (fs::file_size(dir / main, ec) > kMaxLegacyResultBytes || ec) return false;
@@ -215,7 +222,8 @@ std::string folderName(const OutputFolder& f) {
   std::error_code ec;
   fs::path absolute = fs::absolute(f.given, ec).lexically_normal();
   if (!absolute.has_filename() && absolute.has_relative_path()) absolute = absolute.parent_path();
-  const bool dots = std::any_of(f.given.begin(), f.given.end(), [](const fs::path& p) { return p == "." || p == ".."; });
+  const auto dot = [](const fs::path& p) { return p == "." || p == ".."; };
+  const bool dots = std::any_of(f.given.begin(), f.given.end(), dot);
   if (absolute == f.target && !dots) return given;
   return given + " (that is " + f.target.string() + ")";
 }
@@ -298,8 +306,9 @@ void swapIntoPlace(const OutputFolder& f, const fs::path& scratch, const std::ve
 
 // Renames the files one by one from `scratch` (inside the target) into place,
 // under a marker that lists old and new until the last one is in.
-void moveIntoPlace(const OutputFolder& f, OutputKind kind, const fs::path& scratch, const std::vector<std::string>& names,
-                   const std::vector<std::string>& old_files, const std::vector<std::string>& runs) {
+void moveIntoPlace(const OutputFolder& f, OutputKind kind, const fs::path& scratch,
+                   const std::vector<std::string>& names, const std::vector<std::string>& old_files,
+                   const std::vector<std::string>& runs) {
   Marker pending{kind, false, old_files, runs};
   for (const auto& n : names) {
     if (std::find(pending.files.begin(), pending.files.end(), n) == pending.files.end()) pending.files.push_back(n);
@@ -435,8 +444,7 @@ OutputFolder inspectOutputFolder(const fs::path& dir, OutputKind kind) {
   }
   for (const auto& name : entries) {
     const bool scratch = scratchPid(name, kInsideScratchPrefix).has_value() || name == ".narrowgap-result.partial";
-    const bool partial = name.size() > 8 && name.substr(name.size() - 8) == ".partial" &&
-                         own.count(name.substr(0, name.size() - 8)) > 0;
+    const bool partial = partialOf(name) && own.count(*partialOf(name)) > 0;
     if (f.ours && (own.count(name) || scratch || partial)) {
       f.own.push_back(name);
     } else {
@@ -460,8 +468,8 @@ void probeWritable(const OutputFolder& f) {
   if (::mkdir(probe.c_str(), 0777) != 0) {
     const int error = errno;
     if (error == EEXIST) return;
-    throw OutputError(f.given, (at == f.target ? std::string("cannot write in it: ") : "cannot write in " + at.string() + ": ") +
-                                   systemReason(error));
+    const std::string where = at == f.target ? std::string("it") : at.string();
+    throw OutputError(f.given, "cannot write in " + where + ": " + systemReason(error));
   }
   ::rmdir(probe.c_str());
 }
