@@ -239,10 +239,20 @@ bool isPrefixOf(const fs::path& a, const fs::path& b) {
 
 std::atomic<int> g_scratch_counter{0};
 
-// Swapped in whole by rename (beside the target), or written in place (inside it).
+// Whether `dir` is on another filesystem than its parent (a mount point, a
+// container's volume): rename cannot move a folder over it.
+bool isMountPoint(const fs::path& dir) {
+  struct stat here {}, above {};
+  return ::stat(dir.c_str(), &here) == 0 && ::stat(dir.parent_path().c_str(), &above) == 0 &&
+         here.st_dev != above.st_dev;
+}
+
+// Swapped in whole by rename (beside the target), or written in place (inside
+// it): the working directory, a folder with files that are not narrowgap's,
+// and a mount point are never moved.
 bool writesBeside(const OutputFolder& f) {
   return f.foreign.empty() && !f.holds_working_directory && f.target.has_filename() &&
-         f.target.parent_path() != f.target;
+         f.target.parent_path() != f.target && !(f.exists && isMountPoint(f.target));
 }
 
 std::string scratchSuffix() {
