@@ -13,7 +13,8 @@
 // A run's folder is written in a hidden scratch folder beside it
 // (".NAME.partial-PID-N") and swapped in by rename, the previous result then
 // removed file by file. Where a swap would move something that is not ours
-// (the working directory, a folder that also holds the user's files), the
+// (the working directory, a folder that also holds the user's files, a mount
+// point), the
 // files are written in a scratch folder inside it and renamed into place one
 // by one, under a marker that lists old and new until the last is in. Stale
 // scratch folders of a killed run (their process gone) are cleaned by the next
