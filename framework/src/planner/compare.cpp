@@ -90,9 +90,11 @@ std::string cell(const json& stats, int precision) {
   text += "; finished " + std::to_string(rows.size()) + " of " + std::to_string(all_runs) + " runs";
   if (!rows.empty()) {
     text += " (";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
+    constexpr std::size_t kNamed = 12;  // the rest are in their folders
+    for (std::size_t i = 0; i < std::min(rows.size(), kNamed); ++i) {
       text += (i ? ", " : "") + rows[i].stack + " seed " + std::to_string(rows[i].seed) + " " + rows[i].status;
     }
+    if (rows.size() > kNamed) text += " and " + std::to_string(rows.size() - kNamed) + " more";
     text += "), each in its folder under " + dir.string();
   }
   text += "; the table (comparison.json, .csv, .log, .html) was not written";
