@@ -13,6 +13,10 @@
 
 int main(int argc, char** argv) {
   using namespace narrowgap::cli;
+  // Once main() returns the process ends by itself: the interrupt watchdog stands down.
+  struct Disarm {
+    ~Disarm() { narrowgap::disarmInterruptWatchdog(); }
+  } disarm;
   CLI::App app{"narrowgap: plan a virtual manikin's hand into a narrow gap of a product assembly", "narrowgap"};
   app.set_version_flag("--version", std::string("narrowgap ") + NARROWGAP_VERSION);
   app.require_subcommand(1);

@@ -37,6 +37,10 @@ void clearInterrupt() noexcept;
 // with interruptExitStatus(), once no WriteGuard is alive.
 void installInterruptHandlers(double grace_s = 1.0);
 
+// The process is ending by itself (main returns): the watchdog must not end
+// it meanwhile. Called by the command line as main() returns.
+void disarmInterruptWatchdog() noexcept;
+
 // Held while a result is being put on disk: the watchdog waits for it, so a
 // stop never leaves half a result. Nested guards are fine.
 class WriteGuard {

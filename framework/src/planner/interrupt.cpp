@@ -19,6 +19,8 @@ namespace {
 std::atomic<int> g_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free atomic");
 
+std::atomic<bool> g_disarmed{false};
+
 // Never destroyed: the watchdog may still wait on them while the process exits.
 sem_t* g_wake = nullptr;
 std::recursive_mutex& writeMutex() {
@@ -37,6 +39,7 @@ void watchdog(double grace_s) {
   }
   std::this_thread::sleep_for(std::chrono::duration<double>(grace_s));
   writeMutex().lock();  // a result being written is finished first; never unlocked: the process ends here
+  while (g_disarmed.load()) std::this_thread::sleep_for(std::chrono::hours(1));  // main() is returning
   const int signal_number = interruptSignal();
   const std::string text = "narrowgap: interrupted by " + signalName(signal_number) +
                            "; the step in progress did not stop within " + std::to_string(grace_s).substr(0, 3) +
@@ -77,6 +80,8 @@ void installInterruptHandlers(double grace_s) {
     }
   }
 }
+
+void disarmInterruptWatchdog() noexcept { g_disarmed.store(true); }
 
 WriteGuard::WriteGuard() { writeMutex().lock(); }
 WriteGuard::~WriteGuard() { writeMutex().unlock(); }
