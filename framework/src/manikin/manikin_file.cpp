@@ -14,6 +14,7 @@
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/scene/rpy.h"
+#include "narrowgap/study/yaml_input.h"
 #include "yaml_reader.h"
 
 namespace narrowgap {
@@ -402,11 +403,18 @@ class ManikinFileReader {
 }  // namespace
 
 std::shared_ptr<const ManikinModel> loadManikinFile(const std::filesystem::path& file) {
+  // Size, nesting, aliases and UTF-8 checked before yaml-cpp builds a tree
+  // (the default limits: a manikin file is not raised by a study's).
+  const InputLimits limits;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    throw InputError(file.string(), 0, "", "expected a readable manikin file, got none at that path");
+  }
+  const std::string text = readYamlText(file, file.string(), limits);
+  checkYamlText(text, file.string(), true, "", limits);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw InputError(file.string(), 0, "", "expected a readable manikin file, got none at that path");
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(file.string(), e.mark.line + 1, "", "expected valid YAML, got " + e.msg);
   }

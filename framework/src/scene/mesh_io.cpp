@@ -1,19 +1,17 @@
 #include "narrowgap/scene/mesh_io.h"
 
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <algorithm>
 #include <array>
-#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <map>
+#include <numeric>
 #include <stdexcept>
 
+#include "mesh_readers.h"
 #include "narrowgap/error.h"
 
 namespace narrowgap {
@@ -27,97 +25,99 @@ std::string lowerExtension(const std::filesystem::path& file) {
   return ext;
 }
 
-// Checks what assimp reports badly or not at all: existence, type, emptiness, permissions.
-void checkReadable(const std::filesystem::path& file, const std::string& name) {
+std::string mib(std::uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4g MiB", static_cast<double>(bytes) / (1u << 20));
+  return text;
+}
+
+// Existence, type, extension, emptiness, size limit, permissions: the file's
+// size in bytes.
+std::uint64_t checkReadable(const std::filesystem::path& file, const std::string& name, const MeshLimits& limits) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status))
     throw InputError(name, 0, "", "expected an existing mesh file, got no such file");
-  if (!std::filesystem::is_regular_file(file, ec))
+  if (!std::filesystem::is_regular_file(status))
     throw InputError(name, 0, "", "expected a mesh file, got a directory or device");
   const std::string ext = lowerExtension(file);
   if (ext != ".stl" && ext != ".obj" && ext != ".ply") {
     throw InputError(name, 0, "", "expected an STL, OBJ or PLY mesh (.stl, .obj, .ply), got extension \"" + ext + "\"");
   }
-  if (std::filesystem::file_size(file, ec) == 0) throw InputError(name, 0, "", "expected a mesh, got an empty file");
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw InputError(name, 0, "", "expected a readable mesh file, got: " + ec.message());
+  if (size == 0) throw InputError(name, 0, "", "expected a mesh, got an empty file");
+  if (size > limits.file_size_bytes) {
+    throw InputError(name, 0, "",
+                     "expected a mesh file of at most " + mib(limits.file_size_bytes) +
+                         " (limits.mesh_file_size), got " + mib(size));
+  }
   std::ifstream probe(file, std::ios::binary);
   if (!probe) throw InputError(name, 0, "", "expected a readable mesh file, got one that cannot be opened");
+  return size;
 }
 
 // Welds vertices at exactly the same position (STL repeats each vertex per
 // facet; a file's objects share vertices) so that a closed surface is one
-// connected mesh.
-class MeshBuilder {
- public:
-  MeshBuilder(TriangleMesh* out, const std::string& name) : out_(out), name_(name) {}
-
-  // Appends the triangles of `node` and its children, placed by their transforms and scaled.
-  void add(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale) {
-    const aiMatrix4x4 transform = parent * node.mTransformation;
-    for (unsigned m = 0; m < node.mNumMeshes; ++m) addMesh(*scene.mMeshes[node.mMeshes[m]], transform, scale);
-    for (unsigned c = 0; c < node.mNumChildren; ++c) add(scene, *node.mChildren[c], transform, scale);
+// connected mesh; vertices are numbered in the order they first appear, and
+// triangles with a repeated vertex (they bound nothing) are dropped.
+void weld(const mesh_detail::RawMesh& raw, TriangleMesh* out) {
+  const std::size_t n = raw.vertices_mm.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  const auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const Eigen::Vector3d& p = raw.vertices_mm[a];
+    const Eigen::Vector3d& q = raw.vertices_mm[b];
+    if (p.x() != q.x()) return p.x() < q.x();
+    if (p.y() != q.y()) return p.y() < q.y();
+    if (p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<std::uint32_t> first(n);  // the first raw vertex at the same position
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool same = i > 0 && raw.vertices_mm[order[i]] == raw.vertices_mm[order[i - 1]];
+    first[order[i]] = same ? first[order[i - 1]] : order[i];
   }
-
- private:
-  void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform, double scale) {
-    std::vector<int> index(mesh.mNumVertices);
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D p = transform * mesh.mVertices[v];
-      const std::array<double, 3> key = {scale * p.x, scale * p.y, scale * p.z};
-      const auto [it, inserted] = welded_.emplace(key, static_cast<int>(out_->vertices_mm.size()));
-      if (inserted) out_->vertices_mm.emplace_back(key[0], key[1], key[2]);
-      index[v] = it->second;
+  std::vector<int> index(n, -1);
+  for (std::size_t v = 0; v < n; ++v) {
+    if (index[first[v]] < 0) {
+      index[first[v]] = static_cast<int>(out->vertices_mm.size());
+      out->vertices_mm.push_back(raw.vertices_mm[first[v]]);
     }
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-      const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines left by the importer
-      Eigen::Vector3i t;
-      for (int k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= mesh.mNumVertices) {
-          throw InputError(name_, 0, "",
-                           "expected vertex indices below " + std::to_string(mesh.mNumVertices) + ", got " +
-                               std::to_string(face.mIndices[k]));
-        }
-        t[k] = index[face.mIndices[k]];
-      }
-      // A triangle with a repeated vertex bounds nothing (truncated files produce them).
-      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) out_->triangles.push_back(t);
-    }
+    index[v] = index[first[v]];
   }
-
-  TriangleMesh* out_;
-  const std::string& name_;
-  std::map<std::array<double, 3>, int> welded_;
-};
+  out->triangles.reserve(raw.corners.size() / 3);
+  for (std::size_t c = 0; c + 2 < raw.corners.size(); c += 3) {
+    const Eigen::Vector3i t(index[raw.corners[c]], index[raw.corners[c + 1]], index[raw.corners[c + 2]]);
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2]) out->triangles.push_back(t);
+  }
+}
 
 }  // namespace
 
-std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file, double scale) {
+std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& file, double scale,
+                                             const MeshLimits& limits) {
   const std::string name = file.string();
   if (!(scale > 0.0) || !std::isfinite(scale)) {
     throw InputError(name, 0, "scale", "expected a scale > 0, got " + std::to_string(scale));
   }
-  checkReadable(file, name);
+  mesh_detail::ReadContext context;
+  context.file = file;
+  context.name = name;
+  context.size = checkReadable(file, name, limits);
+  context.scale = scale;
+  context.limits = limits;
 
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    std::string format = lowerExtension(file).substr(1);
-    std::transform(format.begin(), format.end(), format.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-    const std::string reason = importer.GetErrorString();
-    throw InputError(name, 0, "",
-                     "expected a valid " + format + " mesh, got a corrupt file" +
-                         (reason.empty() ? std::string() : " (assimp: " + reason + ")"));
-  }
-
+  const std::string ext = lowerExtension(file);
+  const mesh_detail::RawMesh raw = ext == ".stl"   ? mesh_detail::readStl(context)
+                                   : ext == ".ply" ? mesh_detail::readPly(context)
+                                                   : mesh_detail::readObj(context);
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->source = name;
-  MeshBuilder(mesh.get(), name).add(*scene, *scene->mRootNode, aiMatrix4x4(), scale);
+  weld(raw, mesh.get());
   if (mesh->triangles.empty()) {
     throw InputError(name, 0, "", "expected a mesh with at least one (non-degenerate) triangle, got none");
-  }
-  for (const auto& v : mesh->vertices_mm) {
-    if (!v.allFinite()) throw InputError(name, 0, "", "expected finite vertex coordinates, got inf or nan");
   }
   return mesh;
 }

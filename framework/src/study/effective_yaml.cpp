@@ -6,6 +6,7 @@
 
 #include "narrowgap/scene/rpy.h"
 #include "narrowgap/study/study.h"
+#include "limits_reader.h"
 #include "node_reader.h"
 
 namespace narrowgap {
@@ -136,6 +137,20 @@ void emitParameters(YAML::Emitter& out, const StudyParameters& p) {
   out << YAML::EndMap;
 }
 
+// Only the limits the study changed: a default one is no part of the study.
+void emitLimits(YAML::Emitter& out, const InputLimits& limits) {
+  const auto given = study_detail::limitValues(limits);
+  const auto defaults = study_detail::limitValues(InputLimits{});
+  bool any = false;
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    if (given[i].second == defaults[i].second) continue;
+    if (!any) out << YAML::Key << "limits" << YAML::Value << YAML::BeginMap;
+    any = true;
+    out << YAML::Key << given[i].first << YAML::Value << given[i].second;
+  }
+  if (any) out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string effectiveStudyYaml(const Study& study) {
@@ -156,6 +171,7 @@ std::string effectiveStudyYaml(const Study& study) {
   emitStackEntry(out, "planner", study.stack.planner);
   out << YAML::EndMap;
   emitParameters(out, study.parameters);
+  emitLimits(out, study.limits);
   if (study.output_dir) {
     out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
     text(out, "dir", study.output_dir->string());

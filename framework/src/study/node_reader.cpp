@@ -147,6 +147,84 @@ Eigen::Vector3d readPositiveVector3(const SourceNode& node, const std::string& k
   return v;
 }
 
+std::string limitNote(const std::string& limit_key) {
+  return "(the limit limits." + limit_key + "; raise it with limits: {" + limit_key + ": N} or --set limits." +
+         limit_key + "=N)";
+}
+
+std::int64_t readLimitedInteger(const SourceNode& node, const std::string& key, std::int64_t lo, std::int64_t limit,
+                                const std::string& limit_key) {
+  const std::int64_t value = readInteger(node, key);
+  if (value < lo || value > limit) {
+    fail(node, key,
+         "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(limit) + "], got " + node.scalar +
+             (value > limit ? " " + limitNote(limit_key) : std::string()));
+  }
+  return value;
+}
+
+double readCoordinate(const SourceNode& node, const std::string& key, double extent_mm) {
+  const double value = readNumber(node, key);
+  if (std::abs(value) > extent_mm) {
+    fail(node, key,
+         "expected a coordinate in [" + formatNumber(-extent_mm) + ", " + formatNumber(extent_mm) + "] mm, got " +
+             node.scalar + " " + limitNote("extent"));
+  }
+  return value;
+}
+
+double readLength(const SourceNode& node, const std::string& key, double extent_mm, bool zero_allowed) {
+  const double value = readNumber(node, key);
+  if (zero_allowed ? value < 0.0 : !(value > 0.0)) {
+    fail(node, key, std::string("expected a number ") + (zero_allowed ? ">= 0" : "> 0") + ", got " + node.scalar);
+  }
+  if (value > extent_mm) {
+    fail(node, key,
+         "expected a length of at most " + formatNumber(extent_mm) + " mm, got " + node.scalar + " " +
+             limitNote("extent"));
+  }
+  return value;
+}
+
+namespace {
+
+template <int N, typename Read>
+Eigen::Matrix<double, N, 1> readEach(const SourceNode& node, const std::string& key, const std::string& what,
+                                     const Read& read) {
+  if (!node.isSequence() || node.children.size() != N) fail(node, key, "expected " + what + ", got " + node.describe());
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = read(node.children[i], joinKey(key, std::to_string(i)));
+  return v;
+}
+
+}  // namespace
+
+Eigen::Vector3d readPoint3(const SourceNode& node, const std::string& key, double extent_mm, const std::string& what) {
+  return readEach<3>(node, key, what,
+                     [&](const SourceNode& n, const std::string& k) { return readCoordinate(n, k, extent_mm); });
+}
+
+Eigen::Vector2d readPoint2(const SourceNode& node, const std::string& key, double extent_mm, const std::string& what) {
+  return readEach<2>(node, key, what,
+                     [&](const SourceNode& n, const std::string& k) { return readCoordinate(n, k, extent_mm); });
+}
+
+Eigen::Vector3d readSizes3(const SourceNode& node, const std::string& key, double extent_mm, const std::string& what) {
+  return readEach<3>(node, key, what, [&](const SourceNode& n, const std::string& k) {
+    const double v = readNumber(n, k);
+    if (!(v > 0.0)) fail(n, k, "expected " + what + ", got " + n.scalar);
+    return readLength(n, k, extent_mm);
+  });
+}
+
+double readAngle(const SourceNode& node, const std::string& key) {
+  return readNumber(node, key, Bounds::closed(-kMaxAngleDeg, kMaxAngleDeg));
+}
+
+Eigen::Vector3d readAngles3(const SourceNode& node, const std::string& key, const std::string& what) {
+  return readEach<3>(node, key, what, [](const SourceNode& n, const std::string& k) { return readAngle(n, k); });
+}
+
 std::filesystem::path resolvePath(const SourceNode& node, const std::string& text,
                                   const std::filesystem::path& study_file) {
   const std::filesystem::path written(text);

@@ -66,6 +66,26 @@ double readNumber(const SourceNode& node, const std::string& key, const Bounds& 
 std::int64_t readInteger(const SourceNode& node, const std::string& key, const Bounds& bounds);
 Eigen::Vector3d readPositiveVector3(const SourceNode& node, const std::string& key, const std::string& what);
 
+// Values held to a limit of InputLimits (narrowgap/study/limits.h); the
+// message names the limit's key and how to raise it.
+std::string limitNote(const std::string& limit_key);
+std::int64_t readLimitedInteger(const SourceNode& node, const std::string& key, std::int64_t lo, std::int64_t limit,
+                                const std::string& limit_key);
+// A coordinate in [-extent, extent] mm (limits.extent).
+double readCoordinate(const SourceNode& node, const std::string& key, double extent_mm);
+// A length in (0, extent] mm, or [0, extent] when `zero_allowed`.
+double readLength(const SourceNode& node, const std::string& key, double extent_mm, bool zero_allowed = false);
+Eigen::Vector3d readPoint3(const SourceNode& node, const std::string& key, double extent_mm,
+                           const std::string& what = "a point [x, y, z]");
+Eigen::Vector2d readPoint2(const SourceNode& node, const std::string& key, double extent_mm,
+                           const std::string& what = "a point [x, y]");
+// Three lengths in (0, extent] mm.
+Eigen::Vector3d readSizes3(const SourceNode& node, const std::string& key, double extent_mm, const std::string& what);
+// Angles in degrees, in [-kMaxAngleDeg, kMaxAngleDeg].
+constexpr double kMaxAngleDeg = 720.0;
+double readAngle(const SourceNode& node, const std::string& key);
+Eigen::Vector3d readAngles3(const SourceNode& node, const std::string& key, const std::string& what);
+
 // A path written in a file is relative to that file's folder; one given with
 // --set, to the study file's folder (as if written in the study). Absolute
 // paths are kept. The result is lexically normalised, not made absolute.

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "narrowgap/error.h"
+#include "narrowgap/study/yaml_input.h"
 
 namespace narrowgap::study_detail {
 
@@ -51,6 +52,9 @@ Override parseOverride(const std::string& argument) {
   Override out;
   out.key = trim(argument.substr(0, eq));
   if (out.key.empty()) throw InputError("--set", 0, "", "expected KEY=VALUE, got \"" + argument + "\"");
+  if (const std::size_t at = invalidUtf8At(out.key); at != std::string::npos) {
+    throw InputError("--set", 0, "", "KEY: " + invalidUtf8Message(out.key, at));
+  }
   const std::string source = "--set " + out.key;
   std::size_t start = 0;
   while (true) {

@@ -12,7 +12,7 @@
 namespace narrowgap::study_detail {
 
 std::filesystem::path includeSceneFile(SourceNode& root, const std::filesystem::path& study_file,
-                                       std::map<std::string, std::string>* locations) {
+                                       const InputLimits& limits, std::map<std::string, std::string>* locations) {
   SourceNode* scene = root.find("scene");
   if (scene == nullptr || !scene->isMap()) return {};
   const SourceNode* file_node = scene->find("file");
@@ -34,7 +34,7 @@ std::filesystem::path includeSceneFile(SourceNode& root, const std::filesystem::
   (*locations)["scene"] = scene->origin.where();
   (*locations)["scene.file"] = file_node->origin.where();
 
-  SourceNode included = parseYamlFile(scene_file, scene_file.string());
+  SourceNode included = parseYamlFile(scene_file, scene_file.string(), limits);
   if (!included.isMap()) {
     fail(included, "scene",
          "expected a scene file with obstacles:, got " +
@@ -60,20 +60,27 @@ std::vector<std::string> keysOf(const std::string& shape) {
   return {"name", "shape", "radius", "length", "pose"};  // cylinder, capsule
 }
 
+// A mesh in m scaled to mm is 1000; past 1e6 a scale is a typo.
+constexpr double kMaxScale = 1e6;
+
 using MeshCache = std::map<std::pair<std::string, double>, std::shared_ptr<const TriangleMesh>>;
 
-Shape readMeshShape(const MapReader& obstacle, const std::filesystem::path& study_file, MeshCache* cache,
-                    MeshSource* source) {
+Shape readMeshShape(const MapReader& obstacle, const std::filesystem::path& study_file, const InputLimits& limits,
+                    MeshCache* cache, MeshSource* source) {
   const SourceNode& file_node = obstacle.require("file", "a mesh file (STL, OBJ or PLY)");
   const std::string written = readString(file_node, obstacle.childKey("file"));
   double scale = 1.0;
   if (const SourceNode* s = obstacle.find("scale"))
-    scale = readNumber(*s, obstacle.childKey("scale"), Bounds::above(0.0));
+    scale = readNumber(*s, obstacle.childKey("scale"), Bounds{0.0, kMaxScale, true, false});
   const std::filesystem::path file = resolvePath(file_node, written, study_file);
   std::shared_ptr<const TriangleMesh>& mesh = (*cache)[{file.string(), scale}];
   if (!mesh) {
     try {
-      mesh = loadMesh(file, scale);
+      MeshLimits mesh_limits;
+      mesh_limits.file_size_bytes = limits.mesh_file_size_bytes;
+      mesh_limits.triangles = limits.mesh_triangles;
+      mesh_limits.extent_mm = limits.extent_mm;
+      mesh = loadMesh(file, scale, mesh_limits);
     } catch (const InputError& e) {
       fail(file_node, obstacle.childKey("file"), std::string(e.what()));
     }
@@ -83,13 +90,13 @@ Shape readMeshShape(const MapReader& obstacle, const std::filesystem::path& stud
 }
 
 Shape readShape(const MapReader& obstacle, const std::string& shape, const std::filesystem::path& study_file,
-                MeshCache* cache, MeshSource* source) {
+                const InputLimits& limits, MeshCache* cache, MeshSource* source) {
   auto positive = [&](const std::string& key, const std::string& expected) {
-    return readNumber(obstacle.require(key, expected), obstacle.childKey(key), Bounds::above(0.0));
+    return readLength(obstacle.require(key, expected), obstacle.childKey(key), limits.extent_mm);
   };
   if (shape == "box") {
     const std::string what = "sizes [x, y, z] > 0 (full edge lengths, mm)";
-    return Shape::box(readPositiveVector3(obstacle.require("size", what), obstacle.childKey("size"), what));
+    return Shape::box(readSizes3(obstacle.require("size", what), obstacle.childKey("size"), limits.extent_mm, what));
   }
   if (shape == "sphere") return Shape::sphere(positive("radius", "a radius > 0 (mm)"));
   if (shape == "cylinder") {
@@ -100,17 +107,17 @@ Shape readShape(const MapReader& obstacle, const std::string& shape, const std::
     return Shape::capsule(positive("radius", "a radius > 0 (mm)"),
                           positive("length", "a length > 0 (mm, between the end-sphere centres, along local z)"));
   }
-  return readMeshShape(obstacle, study_file, cache, source);
+  return readMeshShape(obstacle, study_file, limits, cache, source);
 }
 
-Eigen::Isometry3d readPose(const SourceNode* node, const std::string& key) {
+Eigen::Isometry3d readPose(const SourceNode* node, const std::string& key, double extent_mm) {
   if (node == nullptr) return Eigen::Isometry3d::Identity();
   const MapReader pose(*node, key, {"position", "rpy"});
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  if (const SourceNode* p = pose.find("position")) position = readVector3(*p, pose.childKey("position"));
+  if (const SourceNode* p = pose.find("position")) position = readPoint3(*p, pose.childKey("position"), extent_mm);
   if (const SourceNode* r = pose.find("rpy")) {
-    rpy = readVector3(*r, pose.childKey("rpy"), "angles [roll, pitch, yaw] in degrees");
+    rpy = readAngles3(*r, pose.childKey("rpy"), "angles [roll, pitch, yaw] in degrees");
   }
   return poseFromPositionRpy(position, rpy);
 }
@@ -124,6 +131,11 @@ void readScene(const SourceNode& scene_node, bool from_file, const std::filesyst
   const SourceNode& list = scene.require("obstacles", "a list of obstacles");
   if (!list.isSequence() && !list.isNull())
     fail(list, "scene.obstacles", "expected a list of obstacles, got " + list.describe());
+  if (list.children.size() > static_cast<std::size_t>(study->limits.obstacles)) {
+    fail(list, "scene.obstacles",
+         "expected at most " + std::to_string(study->limits.obstacles) + " obstacles, got " +
+             std::to_string(list.children.size()) + " " + limitNote("obstacles"));
+  }
 
   MeshCache cache;
   std::map<std::string, std::string> name_key;  // name -> dotted key of the obstacle that has it
@@ -157,8 +169,8 @@ void readScene(const SourceNode& scene_node, bool from_file, const std::filesyst
     study->locations[key] = list.children[i].origin.where();
 
     MeshSource source;
-    out.shape = readShape(obstacle, shape, study_file, &cache, &source);
-    out.X_WO = readPose(obstacle.find("pose"), obstacle.childKey("pose"));
+    out.shape = readShape(obstacle, shape, study_file, study->limits, &cache, &source);
+    out.X_WO = readPose(obstacle.find("pose"), obstacle.childKey("pose"), study->limits.extent_mm);
     if (shape == "mesh") study->mesh_sources[out.name] = source;
     study->scene.obstacles.push_back(std::move(out));
   }

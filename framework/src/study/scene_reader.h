@@ -14,10 +14,12 @@ namespace narrowgap::study_detail {
 // content (its nodes keep the scene file as origin) and returns the scene
 // file, or an empty path when the scene is inline. Records the include's own
 // keys ("scene", "scene.file") in `locations`.
+// The scene file is read under `limits` (file size, YAML depth and nodes).
 std::filesystem::path includeSceneFile(SourceNode& root, const std::filesystem::path& study_file,
-                                       std::map<std::string, std::string>* locations);
+                                       const InputLimits& limits, std::map<std::string, std::string>* locations);
 
-// Reads the obstacles of the scene node into study->scene and study->mesh_sources.
+// Reads the obstacles of the scene node into study->scene and study->mesh_sources,
+// held to study->limits (number of obstacles, extent, mesh files).
 void readScene(const SourceNode& scene, bool from_file, const std::filesystem::path& study_file, Study* study);
 
 }  // namespace narrowgap::study_detail

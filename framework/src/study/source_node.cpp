@@ -2,10 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
 
 #include "narrowgap/error.h"
+#include "narrowgap/study/yaml_input.h"
 
 namespace narrowgap::study_detail {
 
@@ -105,7 +104,9 @@ SourceNode convert(const YAML::Node& node, const std::string& source, bool with_
 
 }  // namespace
 
-SourceNode parseYaml(const std::string& text, const std::string& source, bool with_lines, const std::string& key) {
+SourceNode parseYaml(const std::string& text, const std::string& source, bool with_lines, const std::string& key,
+                     const InputLimits& limits) {
+  checkYamlText(text, source, with_lines, key, limits);
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -119,17 +120,8 @@ SourceNode parseYaml(const std::string& text, const std::string& source, bool wi
   return convert(root, source, with_lines, lineOf(root, 1), key);
 }
 
-SourceNode parseYamlFile(const std::filesystem::path& file, const std::string& source) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw InputError(source, 0, "", "expected an existing file, got no such file");
-  if (std::filesystem::is_directory(file, ec)) throw InputError(source, 0, "", "expected a file, got a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(source, 0, "", "expected a readable file, got one that cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(source, 0, "", "expected a readable file, got a read error");
-  return parseYaml(text.str(), source, true, "");
+SourceNode parseYamlFile(const std::filesystem::path& file, const std::string& source, const InputLimits& limits) {
+  return parseYaml(readYamlText(file, source, limits), source, true, "", limits);
 }
 
 }  // namespace narrowgap::study_detail

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "narrowgap/study/limits.h"
+
 namespace narrowgap::study_detail {
 
 // Where a node was written. For a file: the file as named and a 1-based line.
@@ -47,14 +49,17 @@ struct SourceNode {
 
 // Parses YAML text into a tree whose nodes all have `source` as their origin
 // (with their line when `with_lines`); `key` is the dotted key of the tree's
-// root, for messages. A syntax error, a duplicate key or a non-scalar map key
+// root, for messages. A syntax error, a duplicate key, a non-scalar map key,
+// or text past the YAML limits (checkYamlText: depth, aliases, nodes, UTF-8)
 // throws InputError naming `source` and the line.
-SourceNode parseYaml(const std::string& text, const std::string& source, bool with_lines, const std::string& key);
+SourceNode parseYaml(const std::string& text, const std::string& source, bool with_lines, const std::string& key,
+                     const InputLimits& limits = {});
 
 // Reads and parses a YAML file; `source` names it in messages (the path as the
-// user would recognise it). A missing or unreadable file throws InputError
-// naming `source`; callers that can name the key asking for the file check
-// that it exists first.
-SourceNode parseYamlFile(const std::filesystem::path& file, const std::string& source);
+// user would recognise it). A missing, unreadable or non-regular file, or one
+// past limits.file_size_bytes, throws InputError naming `source`; callers
+// that can name the key asking for the file check that it exists first.
+SourceNode parseYamlFile(const std::filesystem::path& file, const std::string& source,
+                         const InputLimits& limits = {});
 
 }  // namespace narrowgap::study_detail

@@ -74,10 +74,13 @@ void expectLoadError(const std::filesystem::path& file, const std::string& reaso
 TEST(MeshIo, RejectsMissingFile) { expectLoadError(kMeshes / "no_such_mesh.stl", "no such file"); }
 TEST(MeshIo, RejectsEmptyFile) { expectLoadError(kMeshes / "empty.stl", "empty file"); }
 TEST(MeshIo, RejectsTruncatedBinaryStl) {
-  expectLoadError(kMeshes / "corrupt.stl", "expected a valid STL mesh, got a corrupt file");
+  expectLoadError(kMeshes / "corrupt.stl",
+                  "expected a binary STL of 84 + 50 x 100 = 5084 bytes (its header says 100 triangles), got 187 bytes");
 }
-// assimp reads a truncated ASCII PLY without complaint, into degenerate triangles only.
-TEST(MeshIo, RejectsTruncatedPly) { expectLoadError(kMeshes / "corrupt.ply", "non-degenerate"); }
+// A truncated ASCII PLY: its counts do not fit in what is left of the file.
+TEST(MeshIo, RejectsTruncatedPly) {
+  expectLoadError(kMeshes / "corrupt.ply", "expected a count the file can hold (12 bytes left for vertex elements");
+}
 TEST(MeshIo, RejectsVertexIndexOutOfRange) {
   expectLoadError(kMeshes / "bad_index.ply", "expected vertex indices below 3, got 7");
 }

@@ -44,7 +44,8 @@ TEST(FileErrors, MissingMesh) {
 TEST(FileErrors, CorruptMesh) {
   const auto file = kStudies / "bad_mesh_corrupt.yaml";
   const InputError e = loadError(file);
-  expectError(e, file.string(), lineOf(file, "file: ../meshes"), "scene.obstacles.0.file", "got a corrupt file");
+  expectError(e, file.string(), lineOf(file, "file: ../meshes"), "scene.obstacles.0.file",
+              "expected a binary STL of 84 + 50 x 100 = 5084 bytes (its header says 100 triangles), got 187 bytes");
   EXPECT_NE(std::string(e.what()).find("corrupt.stl"), std::string::npos) << e.what();
 }
 

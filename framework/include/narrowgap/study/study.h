@@ -15,6 +15,7 @@
 
 #include "narrowgap/geometry.h"
 #include "narrowgap/options.h"
+#include "narrowgap/study/limits.h"
 
 namespace narrowgap {
 
@@ -92,6 +93,7 @@ struct Study {
   StackSpec stack;
   StudyParameters parameters;
   std::optional<std::filesystem::path> output_dir;  // as written: relative to the current directory
+  InputLimits limits;  // the study's `limits:` and --set limits.*, over the defaults
 
   // "file:line" of a key by its dotted path ("task.goal", "scene.obstacles.2",
   // list items by 0-based index), or "--set KEY" for a value from --set, for
@@ -104,7 +106,8 @@ struct Study {
 
 // Reads, validates and returns a study. `overrides` are "key=value" strings
 // of --set (dotted path, value read as YAML), applied before validation.
-// Every problem throws InputError with file, line, key, expected and got.
+// Every problem throws InputError with file, line, key, expected and got;
+// so does every input past its limit (narrowgap/study/limits.h).
 // The rules (required keys, ranges, path resolution, --set) are in
 // docs/study_format_details.md. Meshes are loaded here; plugin names, joint
 // names and the manikin file's content are checked later by their users.
