@@ -113,7 +113,8 @@ bool SphereStateSampler::retract(Eigen::Vector3d& p_W) {
   // Exponential search for a distance where the climb stops, then bisection.
   double lo = 0.0;
   double hi = kFirstStepMm;
-  while (true) {
+  for (int doublings = 0;; ++doublings) {
+    if (doublings > 1100 || !std::isfinite(hi)) return false;  // past any double: nothing stops the climb
     const Walk w = walk(hi);
     if (w == Walk::kLeft) return false;
     if (w == Walk::kStopped) break;

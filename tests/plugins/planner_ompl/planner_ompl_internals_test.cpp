@@ -97,6 +97,51 @@ TEST(SegmentKeepsClearance, AgreesWithBruteForce) {
   EXPECT_GT(said_yes, 10);  // the sample of segments exercises both answers
 }
 
+// A world whose sphere clearance is one value everywhere (NaN included), as
+// a backend may answer at coordinates near 1e308 mm.
+class ConstantWorld final : public CollisionWorld {
+ public:
+  explicit ConstantWorld(double clearance_mm) : clearance_mm_(clearance_mm) {}
+  CollisionCapabilities capabilities() const override { return {}; }
+  std::unique_ptr<CollisionWorld> clone() const override { return std::make_unique<ConstantWorld>(clearance_mm_); }
+  void setBodyPoses(std::span<const Eigen::Isometry3d>) override {}
+  void bodyDistances(const DistanceQuery&, std::vector<ShapeDistance>&) override {}
+  void selfDistances(double, std::vector<ShapeDistance>&) override {}
+  bool segmentHits(const Eigen::Vector3d&, const Eigen::Vector3d&) override { return false; }
+  double sphereDistance(const Eigen::Vector3d&, double, int*) override { return clearance_mm_; }
+  bool sphereFree(const Eigen::Vector3d&, double) override { return clearance_mm_ > 0.0; }
+
+ private:
+  double clearance_mm_;
+};
+
+// Segments too long to walk at the spacing, or whose clearance is NaN, are
+// refused at once: they used to loop for ever (issue 13, a goal at 1e308 mm).
+TEST(SegmentChecks, EndOnSegmentsTooLongToWalkAndOnNanClearance) {
+  Aabb bounds;
+  bounds.min_mm = Eigen::Vector3d::Constant(-std::numeric_limits<double>::max());
+  bounds.max_mm = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+  const Eigen::Vector3d a(0, 0, 100);
+  const Eigen::Vector3d far(1e307, 0, 100);
+  const Eigen::Vector3d huge(1e308, 1e308, 1e308);  // its distance from a overflows to inf
+  for (double clearance : {2.0, std::numeric_limits<double>::quiet_NaN()}) {
+    ConstantWorld world(clearance);
+    SphereProbe probe(world, 1.0, checkMargin(1.0, 1.0), bounds);
+    for (const Eigen::Vector3d& b : {far, huge}) {
+      EXPECT_FALSE(segmentKeepsClearance(probe, a, b, 1.0, 1.0)) << clearance;
+      EXPECT_FALSE(motionFree(probe, a, b, 1.0, true)) << clearance;
+      EXPECT_FALSE(checkPath(probe, {a, b}, 1.0).free) << clearance;
+      EXPECT_LT(segmentMinClearance(probe, a, b, 1.0), 0.0) << clearance;
+    }
+    EXPECT_LT(probe.distanceQueries(), 100u) << clearance;
+  }
+  // A walkable segment with NaN clearance is refused too, not walked for ever.
+  ConstantWorld nan_world(std::numeric_limits<double>::quiet_NaN());
+  SphereProbe probe(nan_world, 1.0, checkMargin(1.0, 1.0), bounds);
+  EXPECT_FALSE(segmentKeepsClearance(probe, a, Eigen::Vector3d(50, 0, 100), 1.0, 1.0));
+  EXPECT_FALSE(motionFree(probe, a, Eigen::Vector3d(50, 0, 100), 1.0, true));
+}
+
 TEST(SmoothForClearance, PushesACornerHuggingPathOut) {
   ObstacleWorld world;
   const PathRequest r = test::corridorScene(world);
