@@ -4,3 +4,4 @@ narrowgap_add_test(study_errors_test SOURCES errors_test.cpp file_errors_test.cp
   LIBRARIES narrowgap::framework LABELS study)
 narrowgap_add_test(study_overrides_test SOURCES overrides_test.cpp LIBRARIES narrowgap::framework LABELS study)
 narrowgap_add_test(study_effective_test SOURCES effective_test.cpp LIBRARIES narrowgap::framework LABELS study)
+narrowgap_add_test(study_limits_test SOURCES limits_test.cpp LIBRARIES narrowgap::framework LABELS study)
