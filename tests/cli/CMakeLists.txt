@@ -11,6 +11,7 @@ narrowgap_add_test(cli_test
     cli_arguments_test.cpp
     cli_study_test.cpp
     cli_plugins_test.cpp
+    cli_limits_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(cli_test PRIVATE

@@ -109,6 +109,9 @@ std::string invalidUtf8Message(std::string_view text, std::size_t at) {
 
 namespace {
 
+// A scalar counts as one node more per this many bytes of its text.
+constexpr std::size_t kScalarBytesPerNode = 64;
+
 // The scan: one frame per open map or list, for the dotted key of the node
 // at hand and the size of anchored nodes.
 class Scanner : public YAML::EventHandler {
@@ -127,12 +130,16 @@ class Scanner : public YAML::EventHandler {
 
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
     const bool is_key = !frames_.empty() && frames_.back().map && frames_.back().expect_key;
+    const std::uint64_t start = count_;
     const std::string key = beginNode(mark, anchor);
     if (const std::size_t at = invalidUtf8At(value); at != std::string_view::npos) {
       fail(mark, key, (is_key ? "a key: " : "") + invalidUtf8Message(value, at));
     }
     if (is_key) frames_.back().key = value;
-    endNode(anchor, count_ - 1);
+    // Long text weighs more: an alias to a scalar of megabytes, repeated,
+    // would otherwise copy gigabytes within the node budget.
+    add(mark, key, value.size() / kScalarBytesPerNode, "");
+    endNode(anchor, start);
   }
 
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -36,7 +37,9 @@ void expectRefused(const fs::path& file, const std::string& text, int line = -1,
     ADD_FAILURE() << "no error for " << file;
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), file.string()) << e.what();
-    if (line >= 0) EXPECT_EQ(e.line(), line) << e.what();
+    if (line >= 0) {
+      EXPECT_EQ(e.line(), line) << e.what();
+    }
     EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
 }
@@ -145,7 +148,7 @@ TEST(PlyLimits, IndicesAndCoordinates) {
                 "expected finite vertex coordinates", 10);
   expectRefused(write("far.ply", plyHeader("ascii") + "0 0 2e6\n1 0 0\n0 1 0\n3 0 1 2\n"),
                 "in [-1e+06, 1e+06] mm (limits.extent), got [0, 0, 2e+06] at vertex 0", 10);
-  expectRefused(write("bad_number.ply", plyHeader("ascii") + "0 0 zero\n"), "expected a number for vertex 0 of 3", 10);
+  expectRefused(write("bad_number.ply", plyHeader("ascii") + "0 0 zero\n1 0 0\n0 1 0\n3 0 1 2\n"), "expected a number for vertex 0 of 3", 10);
 }
 
 TEST(PlyLimits, ReadsBothByteOrdersAndOtherElements) {

@@ -80,11 +80,11 @@ TEST(YamlLimits, HundredThousandAliasedObstacles) {
   EXPECT_NE(std::string(e.what()).find("limits.yaml_nodes"), std::string::npos) << e.what();
   EXPECT_EQ(e.file(), file.string());
   // Within the node budget, the obstacle limit holds.
-  std::string fewer = "study: x\no: &o {shape: sphere, radius: 1}\nscene:\n  obstacles:\n";
-  for (int i = 0; i < 10001; ++i) fewer += "    - *o\n";
+  std::string fewer = "study: x\nscene:\n  obstacles:\n    - &o {shape: sphere, radius: 1}\n";
+  for (int i = 1; i < 10001; ++i) fewer += "    - *o\n";
   fewer += "task: {goal: [600, 0, 1000]}\n";
   const auto file2 = writeStudy("aliased_obstacles_10001", fewer);
-  expectError(loadError(file2), file2.string(), 4, "scene.obstacles",
+  expectError(loadError(file2), file2.string(), 3, "scene.obstacles",
               "expected at most 10000 obstacles, got 10001 (the limit limits.obstacles");
 }
 
@@ -200,13 +200,13 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"theta_step", "parameters: {theta_step: 8e-8}\n", {}, 7, "parameters.theta_step",
                   "at most 3600 angles), got 8e-08 (the limit limits.roll_angles"},
         RangeCase{"goal_1e12", "", {"task.goal=[1e12, 0, 1000]"}, 0, "task.goal.0",
-                  "expected a coordinate in [-1000000, 1000000] mm, got 1e12 (the limit limits.extent"},
+                  "expected a coordinate in [-1e+06, 1e+06] mm, got 1e12 (the limit limits.extent"},
         RangeCase{"goal_1e308", "", {"task.goal=[1e308, 1e308, 1e308]"}, 0, "task.goal.0", "got 1e308"},
         RangeCase{"start", "", {"task.start=[0, -2e6, 0]"}, 0, "task.start.1", "got -2e6"},
         RangeCase{"obstacle_1e300", "", {"scene.obstacles.0.pose.position=[1e300, 0, 0]"}, 0,
                   "scene.obstacles.0.pose.position.0", "got 1e300"},
         RangeCase{"radius", "", {"scene.obstacles.1={shape: sphere, radius: 1e300}"}, 0, "scene.obstacles.1.radius",
-                  "expected a length of at most 1000000 mm, got 1e300"},
+                  "expected a length of at most 1e+06 mm, got 1e300"},
         RangeCase{"box_size", "", {"scene.obstacles.0.size=[1, 1, 1e7]"}, 0, "scene.obstacles.0.size.2", "got 1e7"},
         RangeCase{"rpy", "", {"scene.obstacles.0.pose.rpy=[0, 1e300, 0]"}, 0, "scene.obstacles.0.pose.rpy.1",
                   "expected a number in [-720, 720], got 1e300"},
@@ -216,7 +216,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "got 1e200"},
         RangeCase{"gap_center", "", {"task.gap={center: [0, 0, 1e7], size: [1, 1, 1]}"}, 0, "task.gap.center.2",
                   "got 1e7"},
-        RangeCase{"sigma", "parameters: {sigma: 1e300}\n", {}, 7, "parameters.sigma", "at most 1000000 mm, got 1e300"},
+        RangeCase{"sigma", "parameters: {sigma: 1e300}\n", {}, 7, "parameters.sigma", "at most 1e+06 mm, got 1e300"},
         RangeCase{"sphere_diameter", "parameters: {sphere_diameter: 1e9}\n", {}, 7, "parameters.sphere_diameter",
                   "got 1e9"},
         RangeCase{"waypoint_spacing", "parameters: {waypoint_spacing: 1e-9}\n", {}, 7, "parameters.waypoint_spacing",
@@ -253,7 +253,8 @@ TEST(Limits, RaisedOnPurpose) {
   EXPECT_EQ(back.limits.obstacles, InputLimits{}.obstacles);
   EXPECT_EQ(back.task.goal_mm.x(), 1e8);
   // A study that changes no limit writes none.
-  EXPECT_EQ(effectiveStudyYaml(loadStudy(writeStudy("plain", study()))).find("limits"), std::string::npos);
+  EXPECT_EQ(effectiveStudyYaml(loadStudy(writeStudy("plain", study()))).find("\nlimits:"), std::string::npos);
+  EXPECT_NE(effectiveStudyYaml(s).find("\nlimits:"), std::string::npos);
 }
 
 TEST(Limits, MeshLimitsComeFromTheStudy) {
@@ -265,7 +266,7 @@ TEST(Limits, MeshLimitsComeFromTheStudy) {
   expectError(loadError(file, {obstacle, "limits.mesh_triangles=12", "limits.mesh_file_size=0.0001"}),
               "--set scene.obstacles.1", 0, "scene.obstacles.1.file", "(limits.mesh_file_size)");
   EXPECT_EQ(loadStudy(file, {obstacle, "limits.mesh_triangles=12"}).scene.obstacles.size(), 2u);
-  expectError(loadError(file, {obstacle, "limits.mesh_triangles=12", "scene.obstacles.1.scale=1e5"}),
+  expectError(loadError(file, {obstacle, "limits.mesh_triangles=12", "scene.obstacles.1.scale=2e5"}),
               "--set scene.obstacles.1", 0, "scene.obstacles.1.file", "(limits.extent)");
 }
 
