@@ -81,11 +81,11 @@ TEST(YamlLimits, HundredThousandAliasedObstacles) {
   EXPECT_EQ(e.file(), file.string());
   // Within the node budget, the obstacle limit holds.
   std::string fewer = "study: x\nscene:\n  obstacles:\n    - &o {shape: sphere, radius: 1}\n";
-  for (int i = 1; i < 10001; ++i) fewer += "    - *o\n";
+  for (int i = 1; i < 1001; ++i) fewer += "    - *o\n";
   fewer += "task: {goal: [600, 0, 1000]}\n";
-  const auto file2 = writeStudy("aliased_obstacles_10001", fewer);
+  const auto file2 = writeStudy("aliased_obstacles_1001", fewer);
   expectError(loadError(file2), file2.string(), 3, "scene.obstacles",
-              "expected at most 10000 obstacles, got 10001 (the limit limits.obstacles");
+              "expected at most 1000 obstacles, got 1001 (the limit limits.obstacles");
 }
 
 TEST(YamlLimits, NestingDepth) {

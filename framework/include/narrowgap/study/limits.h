@@ -20,7 +20,7 @@ struct InputLimits {
   int yaml_depth = 64;                          // nesting of maps and lists
   std::uint64_t yaml_nodes = 200'000;           // nodes of one file or --set value, aliases expanded, +1 per 64 bytes of a scalar
   // The scene.
-  int obstacles = 10'000;
+  int obstacles = 1'000;  // a run with 10,000 spheres took 2.4 GB (report and glTF), with 1,000 270 MB
   std::uint64_t mesh_file_size_bytes = 512ull << 20;  // 512 MiB a mesh file; study key mesh_file_size in MiB
   std::uint64_t mesh_triangles = 2'000'000;           // a mesh file, after triangulation
   double extent_mm = 1e6;  // every coordinate and length of the study, in [-extent, extent] (1 km)
