@@ -109,7 +109,12 @@ double YamlReader::number(const YAML::Node& node, const std::string& key) const 
   if (node.IsDefined() && node.IsScalar()) {
     try {
       const double v = node.as<double>();
-      if (std::isfinite(v)) return v;
+      if (std::isfinite(v) && std::abs(v) <= kMaxMagnitude) return v;
+      if (std::isfinite(v)) {
+        fail(node, key,
+             "expected a number in [-" + formatNumber(kMaxMagnitude) + ", " + formatNumber(kMaxMagnitude) +
+                 "] (every number of a manikin file: mm, degrees, kg, weights), got " + node.Scalar());
+      }
     } catch (const YAML::Exception&) {
     }
   }

@@ -37,6 +37,9 @@ class YamlReader {
 
   std::string string(const YAML::Node& node, const std::string& key) const;
   std::string choice(const YAML::Node& node, const std::string& key, const std::vector<std::string>& choices) const;
+  // Every number of a manikin file is within +-kMaxMagnitude (1 km in mm; a
+  // coordinate past it is a typo, and its square would lose all precision).
+  static constexpr double kMaxMagnitude = 1e6;
   double number(const YAML::Node& node, const std::string& key) const;
   // A number with lo <= v (lo < v when lo_open) and v <= hi.
   double number(const YAML::Node& node, const std::string& key, double lo, double hi, bool lo_open,

@@ -298,6 +298,15 @@ TEST(ManikinFileLimits, AliasesAndUtf8) {
   const auto laughs_file = write("manikin_laughs.yaml", "base: default\nname: " + laughs(9) + "\n");
   EXPECT_THROW(loadManikinFile(laughs_file), InputError);
   EXPECT_THROW(loadManikinFile("/dev/zero"), InputError);
+  const auto huge = write("manikin_huge.yaml", "base: default\njoints:\n  JointRightWristRotation: {comfort_weight: 1e300}\n");
+  try {
+    loadManikinFile(huge);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3) << e.what();
+    EXPECT_EQ(e.key(), "joints.JointRightWristRotation.comfort_weight") << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected a number in [-1000000, 1000000]"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
