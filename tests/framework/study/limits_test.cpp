@@ -173,6 +173,9 @@ struct RangeCase {
   std::string text;
 };
 
+// Named, not dumped byte by byte (the padding of a struct is uninitialised).
+void PrintTo(const RangeCase& c, std::ostream* os) { *os << c.name; }
+
 class Ranges : public ::testing::TestWithParam<RangeCase> {};
 
 TEST_P(Ranges, AreRefusedWithTheLimitAndTheValue) {
