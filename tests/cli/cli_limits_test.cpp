@@ -91,7 +91,7 @@ TEST(CliLimits, PlyThatLies) {
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   std::string body(36, '\0');  // three vertices at the origin
-  body += '\xff';               // a face of 255 corners, 3 written
+  body += '\xff';              // a face of 255 corners, 3 written
   body += std::string(12, '\0');
   dir.write("list255.ply", header + body);
   dir.write("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n");
@@ -116,7 +116,8 @@ TEST(CliLimits, StlThatLies) {
 TEST(CliLimits, ParametersPastTheirLimits) {
   ScratchDir dir;
   const auto file = dir.write("plain.yaml", study());
-  expectRefused(dir, file, {"--set parameters.insertion_steps: parameters.insertion_steps:", "(the limit limits.insertion_steps"},
+  expectRefused(dir, file,
+                {"--set parameters.insertion_steps: parameters.insertion_steps:", "(the limit limits.insertion_steps"},
                 {"parameters.insertion_steps=2147483647"});
   expectRefused(dir, file, {"parameters.n1: expected an integer in [1, 1000], got 100000"}, {"parameters.n1=100000"});
   expectRefused(dir, file, {"parameters.theta_step:", "at most 3600 angles"}, {"parameters.theta_step=8e-8"});
@@ -132,7 +133,8 @@ TEST(CliLimits, InvalidUtf8) {
   const auto name = dir.write("name.yaml", study("caf\xe9"));
   expectRefused(dir, name, {name.string() + ":1: study: expected UTF-8 text, got the byte 0xE9"});
   const auto obstacle =
-      dir.write("obstacle.yaml", study("x", "    - {name: \"b\xff\", shape: sphere, radius: 5, pose: {position: [0, 0, 3000]}}\n"));
+      dir.write("obstacle.yaml",
+                study("x", "    - {name: \"b\xff\", shape: sphere, radius: 5, pose: {position: [0, 0, 3000]}}\n"));
   expectRefused(dir, obstacle, {obstacle.string() + ":4: scene.obstacles.0.name: expected UTF-8 text"});
 }
 

@@ -1,7 +1,6 @@
-// Readers of our own for STL (ASCII and binary), PLY (ASCII and binary, both
-// byte orders) and OBJ. assimp 5.2 hangs on a PLY without end_header and
-// crashes on a face list longer than its data; these readers check every
-// count against the bytes left in the file before they allocate, every index
+// Readers of our own (stl_reader.cpp, ply_reader.cpp, obj_reader.cpp) for STL (ASCII and binary), PLY (ASCII and
+// binary, both byte orders) and OBJ. assimp 5.2 hangs on a PLY without end_header and crashes on a face list longer
+// than its data; these readers check every count against the bytes left in the file before they allocate, every index
 // against the vertex count, every coordinate for finiteness and extent, and
 // read at most a bounded line or header, so no file can make them hang,
 // crash or allocate past what its size allows.

@@ -2,9 +2,9 @@
 // and --set overrides spliced in, then every section validated into Study.
 #include <limits>
 
+#include "limits_reader.h"
 #include "narrowgap/error.h"
 #include "narrowgap/study/study.h"
-#include "limits_reader.h"
 #include "node_reader.h"
 #include "overrides.h"
 #include "scene_reader.h"
@@ -18,8 +18,8 @@ using study_detail::SourceNode;
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {"study", "description", "scene",      "manikin", "task",
-                                           "stack", "parameters",  "output",     "limits"};
+const std::vector<std::string> kTopKeys = {"study", "description", "scene",  "manikin", "task",
+                                           "stack", "parameters",  "output", "limits"};
 
 // The built-in model's stature range (buildDefaultManikin's).
 constexpr double kMinStatureMm = 1400.0;
@@ -186,10 +186,10 @@ void readParameters(const SourceNode& node, const InputLimits& limits, StudyPara
     if (!at) at = p.find("theta_max") ? p.find("theta_max") : p.find("theta_min");
     fail(*at, p.childKey(p.find("theta_step") ? "theta_step" : (p.find("theta_max") ? "theta_max" : "theta_min")),
          "expected theta_step in [" + study_detail::formatNumber(range / max_steps) + ", " +
-             study_detail::formatNumber(range) + "] (at most the range theta_max - theta_min = " +
-             study_detail::formatNumber(range) + " deg, at most " + std::to_string(limits.roll_angles) +
-             " angles), got " + study_detail::formatNumber(out->theta_step_deg) + " " +
-             study_detail::limitNote("roll_angles"));
+             study_detail::formatNumber(range) +
+             "] (at most the range theta_max - theta_min = " + study_detail::formatNumber(range) + " deg, at most " +
+             std::to_string(limits.roll_angles) + " angles), got " + study_detail::formatNumber(out->theta_step_deg) +
+             " " + study_detail::limitNote("roll_angles"));
   }
   limited("n1", &out->n1, 1, limits.n1);
   limited("n2", &out->n2, 1, limits.n2);
@@ -197,7 +197,8 @@ void readParameters(const SourceNode& node, const InputLimits& limits, StudyPara
   length("sphere_diameter", &out->sphere_diameter_mm, false);
   length("preferred_clearance", &out->preferred_clearance_mm, true);
   length("waypoint_spacing", &out->waypoint_spacing_mm, false);
-  if (const SourceNode* n = p.find("waypoint_spacing"); n != nullptr && out->waypoint_spacing_mm < kMinWaypointSpacingMm) {
+  if (const SourceNode* n = p.find("waypoint_spacing");
+      n != nullptr && out->waypoint_spacing_mm < kMinWaypointSpacingMm) {
     fail(*n, p.childKey("waypoint_spacing"),
          "expected a spacing of at least " + study_detail::formatNumber(kMinWaypointSpacingMm) + " mm, got " +
              n->scalar);

@@ -49,8 +49,8 @@ std::string readYamlText(const std::filesystem::path& file, const std::string& s
   }
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (ec) throw InputError(source, 0, "", "expected a readable file, got: " + ec.message());
-  const std::string limit_text = "at most " + mib(limits.file_size_bytes) +
-                                 " (limits.file_size; raise it with --set limits.file_size=MIB)";
+  const std::string limit_text =
+      "at most " + mib(limits.file_size_bytes) + " (limits.file_size; raise it with --set limits.file_size=MIB)";
   if (size > limits.file_size_bytes) {
     throw InputError(source, 0, "", "expected a file of " + limit_text + ", got " + mib(size));
   }

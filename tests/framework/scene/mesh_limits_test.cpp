@@ -4,9 +4,9 @@
 // assimp (issue 13) or would allocate what the file's size cannot justify.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -91,8 +91,8 @@ std::string plyHeader(const std::string& format) {
 }
 
 std::string binaryTriangleVertices(bool big) {
-  return f32(0, big) + f32(0, big) + f32(0, big) + f32(1, big) + f32(0, big) + f32(0, big) + f32(0, big) +
-         f32(1, big) + f32(0, big);
+  return f32(0, big) + f32(0, big) + f32(0, big) + f32(1, big) + f32(0, big) + f32(0, big) + f32(0, big) + f32(1, big) +
+         f32(0, big);
 }
 
 TEST(PlyLimits, FaceListLongerThanTheFile) {
@@ -136,19 +136,21 @@ TEST(PlyLimits, CountsTheFileCannotHold) {
 
 TEST(PlyLimits, IndicesAndCoordinates) {
   const std::string header = plyHeader("binary_little_endian");
-  expectRefused(write("index_negative.ply", header + binaryTriangleVertices(false) + "\x03" + i32(0) + i32(-1) + i32(2)),
-                "expected vertex indices below 3, got -1");
+  expectRefused(
+      write("index_negative.ply", header + binaryTriangleVertices(false) + "\x03" + i32(0) + i32(-1) + i32(2)),
+      "expected vertex indices below 3, got -1");
   expectRefused(write("index_big.ply", header + binaryTriangleVertices(false) + "\x03" + i32(0) + i32(1) + i32(3)),
                 "expected vertex indices below 3, got 3");
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  expectRefused(write("nan.ply", header + f32(nan) + binaryTriangleVertices(false).substr(4) + "\x03" + i32(0) +
-                                     i32(1) + i32(2)),
-                "expected finite vertex coordinates, got [nan, 0, 0] at vertex 0");
+  expectRefused(
+      write("nan.ply", header + f32(nan) + binaryTriangleVertices(false).substr(4) + "\x03" + i32(0) + i32(1) + i32(2)),
+      "expected finite vertex coordinates, got [nan, 0, 0] at vertex 0");
   expectRefused(write("inf_ascii.ply", plyHeader("ascii") + "0 0 inf\n1 0 0\n0 1 0\n3 0 1 2\n"),
                 "expected finite vertex coordinates", 10);
   expectRefused(write("far.ply", plyHeader("ascii") + "0 0 2e6\n1 0 0\n0 1 0\n3 0 1 2\n"),
                 "in [-1e+06, 1e+06] mm (limits.extent), got [0, 0, 2e+06] at vertex 0", 10);
-  expectRefused(write("bad_number.ply", plyHeader("ascii") + "0 0 zero\n1 0 0\n0 1 0\n3 0 1 2\n"), "expected a number for vertex 0 of 3", 10);
+  expectRefused(write("bad_number.ply", plyHeader("ascii") + "0 0 zero\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                "expected a number for vertex 0 of 3", 10);
 }
 
 TEST(PlyLimits, ReadsBothByteOrdersAndOtherElements) {
@@ -186,8 +188,9 @@ TEST(StlLimits, BinaryCountsAreCheckedAgainstTheSize) {
 }
 
 TEST(StlLimits, AsciiStructure) {
-  const std::string facet = "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
-                            " endloop\nendfacet\n";
+  const std::string facet =
+      "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
+      " endloop\nendfacet\n";
   EXPECT_EQ(loadMesh(write("one.stl", "solid one\n" + facet + "endsolid one\n"))->triangles.size(), 1u);
   expectRefused(write("open.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"),
                 "expected endloop for this outer loop, got the end of the file", 3);

@@ -47,7 +47,8 @@ std::string laughs(int levels) {
 TEST(YamlLimits, AliasInsideTheNodeItNamesIsRefused) {
   // Walking this cycle overflowed the stack (segmentation fault).
   const auto file = writeStudy("alias_self", "study: x\nscene: &a\n  obstacles: [*a]\ntask: {goal: [0, 0, 0]}\n");
-  expectError(loadError(file), file.string(), 3, "scene.obstacles.0", "*a inside the node it names (a recursive alias)");
+  expectError(loadError(file), file.string(), 3, "scene.obstacles.0",
+              "*a inside the node it names (a recursive alias)");
   const auto map = writeStudy("alias_self_map", study("description: &d {x: *d}\n"));
   expectError(loadError(map), map.string(), 7, "description.x", "a recursive alias");
 }
@@ -58,8 +59,9 @@ TEST(YamlLimits, AliasesAreCountedExpanded) {
   expectError(loadError(file), file.string(), 7, "description.5.0",
               "expected at most 200000 YAML nodes with aliases expanded (limits.yaml_nodes");
   // Below the budget aliases are fine, and expanded.
-  const auto fine = writeStudy("aliases_fine", "study: x\nscene:\n  obstacles: [&o {shape: sphere, radius: 5}, *o, *o]\n"
-                                               "task: {goal: [600, 0, 1000]}\n");
+  const auto fine = writeStudy("aliases_fine",
+                               "study: x\nscene:\n  obstacles: [&o {shape: sphere, radius: 5}, *o, *o]\n"
+                               "task: {goal: [600, 0, 1000]}\n");
   const Study s = loadStudy(fine);
   ASSERT_EQ(s.scene.obstacles.size(), 3u);
   EXPECT_EQ(s.scene.obstacles[2].shape.radius_mm, 5.0);
@@ -72,7 +74,8 @@ TEST(YamlLimits, BillionLaughsThroughSet) {
 }
 
 TEST(YamlLimits, HundredThousandAliasedObstacles) {
-  std::string text = "study: x\no: &o {shape: sphere, radius: 1, pose: {position: [0, 0, 3000]}}\nscene:\n  obstacles:\n";
+  std::string text =
+      "study: x\no: &o {shape: sphere, radius: 1, pose: {position: [0, 0, 3000]}}\nscene:\n  obstacles:\n";
   for (int i = 0; i < 100000; ++i) text += "    - *o\n";
   text += "task: {goal: [600, 0, 1000]}\n";
   const auto file = writeStudy("aliased_obstacles", text);
@@ -121,23 +124,27 @@ TEST(FileLimits, DevicesAndPipesAreRefusedUnread) {
 }
 
 TEST(FileLimits, IncludedSceneFileIsHeldToTheStudysLimits) {
-  const auto scene = writeStudy("limits_scene", "obstacles:\n  - {shape: sphere, radius: 5}\n  - {shape: sphere, radius: 5, "
-                                                "pose: {position: [0, 0, 100]}}\n");
-  const auto file = writeStudy("limits_include", "study: x\nscene: {file: limits_scene.yaml}\n"
-                                                 "task: {goal: [600, 0, 1000]}\nlimits: {obstacles: 1}\n");
+  const auto scene = writeStudy("limits_scene",
+                                "obstacles:\n  - {shape: sphere, radius: 5}\n  - {shape: sphere, radius: 5, "
+                                "pose: {position: [0, 0, 100]}}\n");
+  const auto file = writeStudy("limits_include",
+                               "study: x\nscene: {file: limits_scene.yaml}\n"
+                               "task: {goal: [600, 0, 1000]}\nlimits: {obstacles: 1}\n");
   expectError(loadError(file), scene.string(), 1, "scene.obstacles", "expected at most 1 obstacles, got 2");
   // The study's own limits: apply to the scene file, not to the study itself.
-  const auto tight = writeStudy("limits_include_tight", "study: x\nscene: {file: limits_scene.yaml}\n"
-                                                        "task: {goal: [600, 0, 1000]}\nlimits: {file_size: 0.00005}\n");
+  const auto tight = writeStudy("limits_include_tight",
+                                "study: x\nscene: {file: limits_scene.yaml}\n"
+                                "task: {goal: [600, 0, 1000]}\nlimits: {file_size: 0.00005}\n");
   expectError(loadError(tight), scene.string(), 0, "", "expected a file of at most");
 }
 
 TEST(Utf8, InvalidBytesInAnyStringNameFileLineAndKey) {
   const auto name = writeStudy("utf8_name", "study: caf\xe9\nscene: {obstacles: []}\ntask: {goal: [0, 0, 0]}\n");
   expectError(loadError(name), name.string(), 1, "study", "expected UTF-8 text, got the byte 0xE9 at byte 4");
-  const auto obstacle = writeStudy("utf8_obstacle", "study: x\nscene:\n  obstacles:\n"
-                                                    "    - {name: \"b\xff\", shape: sphere, radius: 5}\n"
-                                                    "task: {goal: [0, 0, 0]}\n");
+  const auto obstacle = writeStudy("utf8_obstacle",
+                                   "study: x\nscene:\n  obstacles:\n"
+                                   "    - {name: \"b\xff\", shape: sphere, radius: 5}\n"
+                                   "task: {goal: [0, 0, 0]}\n");
   expectError(loadError(obstacle), obstacle.string(), 4, "scene.obstacles.0.name", "got the byte 0xFF at byte 2");
   const auto key = writeStudy("utf8_key", study("descr\xc3\x28: x\n"));
   expectError(loadError(key), key.string(), 7, "", "a key: expected UTF-8 text, got the byte 0xC3");
@@ -157,10 +164,10 @@ TEST(Utf8, InvalidBytesInAnyStringNameFileLineAndKey) {
 TEST(Utf8, InvalidUtf8At) {
   EXPECT_EQ(invalidUtf8At("plain ascii"), std::string_view::npos);
   EXPECT_EQ(invalidUtf8At("\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80\xf4\x8f\xbf\xbf"), std::string_view::npos);
-  EXPECT_EQ(invalidUtf8At("ab\x80"), 2u);              // a lone continuation byte
-  EXPECT_EQ(invalidUtf8At("ab\xc3"), 2u);              // truncated
-  EXPECT_EQ(invalidUtf8At("\xe0\x80\x80"), 0u);        // overlong
-  EXPECT_EQ(invalidUtf8At("x\xf4\x90\x80\x80"), 1u);   // past U+10FFFF
+  EXPECT_EQ(invalidUtf8At("ab\x80"), 2u);             // a lone continuation byte
+  EXPECT_EQ(invalidUtf8At("ab\xc3"), 2u);             // truncated
+  EXPECT_EQ(invalidUtf8At("\xe0\x80\x80"), 0u);       // overlong
+  EXPECT_EQ(invalidUtf8At("x\xf4\x90\x80\x80"), 1u);  // past U+10FFFF
   EXPECT_EQ(invalidUtf8At("\xf5\x80\x80\x80"), 0u);
 }
 
@@ -189,47 +196,95 @@ TEST_P(Ranges, AreRefusedWithTheLimitAndTheValue) {
 INSTANTIATE_TEST_SUITE_P(
     Issue13, Ranges,
     ::testing::Values(
-        RangeCase{"n1", "parameters: {n1: 100000}\n", {}, 7, "parameters.n1",
+        RangeCase{"n1",
+                  "parameters: {n1: 100000}\n",
+                  {},
+                  7,
+                  "parameters.n1",
                   "expected an integer in [1, 1000], got 100000 (the limit limits.n1; raise it with limits: {n1: N} "
                   "or --set limits.n1=N)"},
         RangeCase{"n1_set", "", {"parameters.n1=100000"}, 0, "parameters.n1", "got 100000 (the limit limits.n1"},
         RangeCase{"n2", "parameters: {n2: 20000}\n", {}, 7, "parameters.n2", "[1, 10000], got 20000"},
-        RangeCase{"insertion_steps", "parameters: {insertion_steps: 2147483647}\n", {}, 7, "parameters.insertion_steps",
+        RangeCase{"insertion_steps",
+                  "parameters: {insertion_steps: 2147483647}\n",
+                  {},
+                  7,
+                  "parameters.insertion_steps",
                   "expected an integer in [1, 1000], got 2147483647 (the limit limits.insertion_steps"},
-        RangeCase{"insertion_steps_64bit", "parameters: {insertion_steps: 99999999999}\n", {}, 7,
-                  "parameters.insertion_steps", "got 99999999999"},
+        RangeCase{"insertion_steps_64bit",
+                  "parameters: {insertion_steps: 99999999999}\n",
+                  {},
+                  7,
+                  "parameters.insertion_steps",
+                  "got 99999999999"},
         RangeCase{"threads", "parameters: {threads: 5000}\n", {}, 7, "parameters.threads", "[0, 1024], got 5000"},
         RangeCase{"top_n", "parameters: {top_n: 1000}\n", {}, 7, "parameters.top_n", "[1, 100], got 1000"},
-        RangeCase{"theta_step", "parameters: {theta_step: 8e-8}\n", {}, 7, "parameters.theta_step",
+        RangeCase{"theta_step",
+                  "parameters: {theta_step: 8e-8}\n",
+                  {},
+                  7,
+                  "parameters.theta_step",
                   "at most 3600 angles), got 8e-08 (the limit limits.roll_angles"},
-        RangeCase{"goal_1e12", "", {"task.goal=[1e12, 0, 1000]"}, 0, "task.goal.0",
+        RangeCase{"goal_1e12",
+                  "",
+                  {"task.goal=[1e12, 0, 1000]"},
+                  0,
+                  "task.goal.0",
                   "expected a coordinate in [-1e+06, 1e+06] mm, got 1e12 (the limit limits.extent"},
         RangeCase{"goal_1e308", "", {"task.goal=[1e308, 1e308, 1e308]"}, 0, "task.goal.0", "got 1e308"},
         RangeCase{"start", "", {"task.start=[0, -2e6, 0]"}, 0, "task.start.1", "got -2e6"},
-        RangeCase{"obstacle_1e300", "", {"scene.obstacles.0.pose.position=[1e300, 0, 0]"}, 0,
-                  "scene.obstacles.0.pose.position.0", "got 1e300"},
-        RangeCase{"radius", "", {"scene.obstacles.1={shape: sphere, radius: 1e300}"}, 0, "scene.obstacles.1.radius",
+        RangeCase{"obstacle_1e300",
+                  "",
+                  {"scene.obstacles.0.pose.position=[1e300, 0, 0]"},
+                  0,
+                  "scene.obstacles.0.pose.position.0",
+                  "got 1e300"},
+        RangeCase{"radius",
+                  "",
+                  {"scene.obstacles.1={shape: sphere, radius: 1e300}"},
+                  0,
+                  "scene.obstacles.1.radius",
                   "expected a length of at most 1e+06 mm, got 1e300"},
         RangeCase{"box_size", "", {"scene.obstacles.0.size=[1, 1, 1e7]"}, 0, "scene.obstacles.0.size.2", "got 1e7"},
-        RangeCase{"rpy", "", {"scene.obstacles.0.pose.rpy=[0, 1e300, 0]"}, 0, "scene.obstacles.0.pose.rpy.1",
+        RangeCase{"rpy",
+                  "",
+                  {"scene.obstacles.0.pose.rpy=[0, 1e300, 0]"},
+                  0,
+                  "scene.obstacles.0.pose.rpy.1",
                   "expected a number in [-720, 720], got 1e300"},
         RangeCase{"manikin_position", "manikin: {position: [1e9, 0]}\n", {}, 7, "manikin.position.0", "got 1e9"},
         RangeCase{"yaw", "manikin: {yaw: 1e6}\n", {}, 7, "manikin.yaw", "[-720, 720], got 1e6"},
-        RangeCase{"joint", "manikin: {joints: {RootTranslationX: 1e200}}\n", {}, 7, "manikin.joints.RootTranslationX",
+        RangeCase{"joint",
+                  "manikin: {joints: {RootTranslationX: 1e200}}\n",
+                  {},
+                  7,
+                  "manikin.joints.RootTranslationX",
                   "got 1e200"},
-        RangeCase{"gap_center", "", {"task.gap={center: [0, 0, 1e7], size: [1, 1, 1]}"}, 0, "task.gap.center.2",
-                  "got 1e7"},
+        RangeCase{
+            "gap_center", "", {"task.gap={center: [0, 0, 1e7], size: [1, 1, 1]}"}, 0, "task.gap.center.2", "got 1e7"},
         RangeCase{"sigma", "parameters: {sigma: 1e300}\n", {}, 7, "parameters.sigma", "at most 1e+06 mm, got 1e300"},
-        RangeCase{"sphere_diameter", "parameters: {sphere_diameter: 1e9}\n", {}, 7, "parameters.sphere_diameter",
-                  "got 1e9"},
-        RangeCase{"waypoint_spacing", "parameters: {waypoint_spacing: 1e-9}\n", {}, 7, "parameters.waypoint_spacing",
+        RangeCase{
+            "sphere_diameter", "parameters: {sphere_diameter: 1e9}\n", {}, 7, "parameters.sphere_diameter", "got 1e9"},
+        RangeCase{"waypoint_spacing",
+                  "parameters: {waypoint_spacing: 1e-9}\n",
+                  {},
+                  7,
+                  "parameters.waypoint_spacing",
                   "expected a spacing of at least 0.01 mm, got 1e-9"},
-        RangeCase{"d_star", "parameters: {repulsive: {d_star: 1e300}}\n", {}, 7, "parameters.repulsive.d_star",
-                  "got 1e300"},
-        RangeCase{"eta", "parameters: {repulsive: {eta: 1e300}}\n", {}, 7, "parameters.repulsive.eta",
+        RangeCase{
+            "d_star", "parameters: {repulsive: {d_star: 1e300}}\n", {}, 7, "parameters.repulsive.d_star", "got 1e300"},
+        RangeCase{"eta",
+                  "parameters: {repulsive: {eta: 1e300}}\n",
+                  {},
+                  7,
+                  "parameters.repulsive.eta",
                   "[0, 1e+06], got 1e300"},
-        RangeCase{"mesh_scale", "", {"scene.obstacles.1={shape: mesh, file: x.stl, scale: 1e300}"}, 0,
-                  "scene.obstacles.1.scale", "(0, 1e+06], got 1e300"},
+        RangeCase{"mesh_scale",
+                  "",
+                  {"scene.obstacles.1={shape: mesh, file: x.stl, scale: 1e300}"},
+                  0,
+                  "scene.obstacles.1.scale",
+                  "(0, 1e+06], got 1e300"},
         RangeCase{"obstacles", "limits: {obstacles: 0}\n", {}, 7, "limits.obstacles", "[1, 1e+08], got 0"},
         RangeCase{"extent_ceiling", "limits: {extent: 1e300}\n", {}, 7, "limits.extent", "(0, 1e+09], got 1e300"},
         RangeCase{"unknown_limit", "limits: {n3: 5}\n", {}, 7, "limits.n3", "unknown key; did you mean n1?"},
@@ -301,7 +356,8 @@ TEST(ManikinFileLimits, AliasesAndUtf8) {
   const auto laughs_file = write("manikin_laughs.yaml", "base: default\nname: " + laughs(9) + "\n");
   EXPECT_THROW(loadManikinFile(laughs_file), InputError);
   EXPECT_THROW(loadManikinFile("/dev/zero"), InputError);
-  const auto huge = write("manikin_huge.yaml", "base: default\njoints:\n  JointRightWristRotation: {comfort_weight: 1e300}\n");
+  const auto huge =
+      write("manikin_huge.yaml", "base: default\njoints:\n  JointRightWristRotation: {comfort_weight: 1e300}\n");
   try {
     loadManikinFile(huge);
     FAIL() << "no error";

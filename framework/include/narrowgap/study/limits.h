@@ -17,8 +17,9 @@ namespace narrowgap {
 struct InputLimits {
   // Files of YAML text: the study, an included scene, a manikin file.
   std::uint64_t file_size_bytes = 8ull << 20;  // 8 MiB; study key file_size in MiB
-  int yaml_depth = 64;                          // nesting of maps and lists
-  std::uint64_t yaml_nodes = 200'000;           // nodes of one file or --set value, aliases expanded, +1 per 64 bytes of a scalar
+  int yaml_depth = 64;                         // nesting of maps and lists
+  std::uint64_t yaml_nodes =
+      200'000;  // nodes of one file or --set value, aliases expanded, +1 per 64 bytes of a scalar
   // The scene.
   int obstacles = 1'000;  // a run with 10,000 spheres took 2.4 GB (report and glTF), with 1,000 270 MB
   std::uint64_t mesh_file_size_bytes = 512ull << 20;  // 512 MiB a mesh file; study key mesh_file_size in MiB

@@ -26,9 +26,8 @@ std::string readYamlText(const std::filesystem::path& file, const std::string& s
 // Scans YAML text and throws InputError (naming `source`, the line when
 // `with_lines`, and the dotted key below `key`) when it nests deeper than
 // limits.yaml_depth, has more than limits.yaml_nodes nodes once its aliases
-// are expanded (a scalar counting one node more per 64 bytes), has an alias inside the node it names, or a scalar (key or
-// value) that is not valid UTF-8. YAML syntax errors are left to the caller's
-// parse, which reports them as before.
+// are expanded (a scalar counting one node more per 64 bytes), has an alias inside the node it names, or a scalar (key
+// or value) that is not valid UTF-8. YAML syntax errors are left to the caller's parse, which reports them as before.
 void checkYamlText(const std::string& text, const std::string& source, bool with_lines, const std::string& key,
                    const InputLimits& limits);
 
