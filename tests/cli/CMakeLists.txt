@@ -13,6 +13,7 @@ narrowgap_add_test(cli_test
     cli_plugins_test.cpp
     cli_output_test.cpp
     cli_interrupt_test.cpp
+    cli_limits_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(cli_test PRIVATE
