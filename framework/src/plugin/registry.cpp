@@ -5,12 +5,17 @@
 #include <algorithm>
 #include <charconv>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 
+#include "checked_backends.h"
 #include "descriptor_check.h"
+#include "elf_check.h"
 #include "narrowgap/error.h"
+#include "narrowgap/plugin/plugin_error.h"
 #include "nearest_name.h"
+#include "plugin_file_name.h"
 
 namespace narrowgap {
 
@@ -40,15 +45,13 @@ std::pair<std::string, int> splitWhere(const std::string& where) {
 
 std::string kindKey(PluginKind kind) { return std::string("stack.") + pluginKindName(kind); }
 
-std::string describe(const LoadedPlugin& p) {
-  return std::string(pluginKindName(p.kind)) + " plugin '" + p.name + "' (" + p.file.string() + ")";
-}
-
 // Runs a factory, turning its exceptions into the host's: bad options become
-// InputError at the option's place in the study, anything else a
-// runtime_error that names the plugin. A null instance is a plugin bug.
+// InputError at the option's place in the study, anything else a PluginError
+// that names the plugin and its file. A null instance is a plugin bug.
 template <typename Instance, typename Call>
 std::unique_ptr<Instance> createGuarded(const LoadedPlugin& plugin, Call&& call) {
+  const std::string creating = "creating a " + std::string(pluginKindName(plugin.kind)) + " instance (" +
+                               plugin.file.string() + ")";
   std::unique_ptr<Instance> instance;
   try {
     instance = call();
@@ -61,11 +64,11 @@ std::unique_ptr<Instance> createGuarded(const LoadedPlugin& plugin, Call&& call)
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw std::runtime_error(describe(plugin) + " failed to create an instance: " + e.what());
+    throw PluginError(plugin.name, creating + ": " + e.what());
   } catch (...) {
-    throw std::runtime_error(describe(plugin) + " failed to create an instance: unknown exception");
+    throw PluginError(plugin.name, creating + ": an exception that is not a std::exception");
   }
-  if (!instance) throw std::runtime_error(describe(plugin) + " returned no instance");
+  if (!instance) throw PluginError(plugin.name, creating + ": the factory returned no instance");
   return instance;
 }
 
@@ -78,7 +81,9 @@ void PluginRegistry::discover(const std::vector<fs::path>& folders) {
     std::vector<fs::path> files;
     for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
       const fs::path& file = it->path();
-      if (file.extension() != ".so") continue;
+      // Only files named by the convention: a folder of other libraries
+      // (/usr/lib) loads nothing.
+      if (!detail::parsePluginFileName(file.filename().string())) continue;
       std::error_code type_ec;
       if (!fs::is_regular_file(file, type_ec)) continue;  // follows symbolic links
       files.push_back(file);
@@ -102,6 +107,12 @@ void PluginRegistry::load(const fs::path& given) {
     if (r.file == file) return;
   }
   const auto refuse = [&](std::string reason) { refused_.push_back({file, std::move(reason)}); };
+
+  const std::optional<detail::PluginFileName> named = detail::parsePluginFileName(file.filename().string());
+  if (!named) return refuse(std::string("not named ") + detail::pluginFileNamePattern());
+  // dlopen maps the file as its headers say; a truncated or foreign file
+  // would crash the host (SIGBUS) instead of failing, so check them first.
+  if (auto reason = detail::elfRefusalReason(file)) return refuse(*reason);
 
   // Refused libraries stay loaded too: dlclose would run their destructors and
   // may leave exit handlers pointing into unmapped code.
@@ -128,6 +139,10 @@ void PluginRegistry::load(const fs::path& given) {
   if (auto reason = detail::refusalReason(*descriptor)) return refuse(*reason);
 
   const std::string name = descriptor->name;
+  if (descriptor->kind != named->kind || name != named->name) {
+    return refuse("its file name announces " + std::string(pluginKindName(named->kind)) + " plugin '" + named->name +
+                  "' but it holds " + pluginKindName(descriptor->kind) + " plugin '" + name + "'");
+  }
   if (const LoadedPlugin* first = find(descriptor->kind, name)) {
     return refuse(std::string(pluginKindName(descriptor->kind)) + " plugin '" + name + "' is shadowed by " +
                   first->file.string());
@@ -176,19 +191,22 @@ const LoadedPlugin& PluginRegistry::require(PluginKind kind, const std::string& 
 std::unique_ptr<CollisionWorld> PluginRegistry::createCollision(const std::string& name, const CollisionSetup& setup,
                                                                 const PluginOptions& options) const {
   const LoadedPlugin& p = require(PluginKind::kCollision, name);
-  return createGuarded<CollisionWorld>(p, [&] { return p.descriptor->create_collision(setup, options); });
+  return detail::checkedCollision(
+      createGuarded<CollisionWorld>(p, [&] { return p.descriptor->create_collision(setup, options); }), p.name, setup);
 }
 
 std::unique_ptr<IkSolver> PluginRegistry::createIk(const std::string& name, const IkSetup& setup,
                                                    const PluginOptions& options) const {
   const LoadedPlugin& p = require(PluginKind::kIk, name);
-  return createGuarded<IkSolver>(p, [&] { return p.descriptor->create_ik(setup, options); });
+  return detail::checkedIk(createGuarded<IkSolver>(p, [&] { return p.descriptor->create_ik(setup, options); }),
+                           p.name);
 }
 
 std::unique_ptr<PathPlanner> PluginRegistry::createPlanner(const std::string& name, const PlannerSetup& setup,
                                                            const PluginOptions& options) const {
   const LoadedPlugin& p = require(PluginKind::kPlanner, name);
-  return createGuarded<PathPlanner>(p, [&] { return p.descriptor->create_planner(setup, options); });
+  return detail::checkedPlanner(
+      createGuarded<PathPlanner>(p, [&] { return p.descriptor->create_planner(setup, options); }), p.name);
 }
 
 }  // namespace narrowgap

@@ -73,7 +73,7 @@ TEST_F(CreateTest, UnknownOptionBecomesInputError) {
   }
 }
 
-TEST_F(CreateTest, OtherFactoryFailureBecomesRuntimeErrorNamingThePlugin) {
+TEST_F(CreateTest, OtherFactoryFailureBecomesPluginErrorNamingThePluginAndItsFile) {
   PluginOptions options;
   options.set("explode", "true");
   try {
@@ -81,9 +81,10 @@ TEST_F(CreateTest, OtherFactoryFailureBecomesRuntimeErrorNamingThePlugin) {
     FAIL() << "no exception";
   } catch (const InputError& e) {
     FAIL() << "a factory failure is not bad input: " << e.what();
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("collision plugin 'dummy'"));
-    EXPECT_THAT(e.what(), HasSubstr(test::fixtureFile("dummy_collision").string()));
+  } catch (const PluginError& e) {
+    EXPECT_EQ(e.plugin(), "dummy");
+    EXPECT_THAT(e.what(), HasSubstr("plugin dummy failed: creating a collision instance"));
+    EXPECT_THAT(e.what(), HasSubstr(test::fixtureFile("collision_dummy").string()));
     EXPECT_THAT(e.what(), HasSubstr("exploded on request"));
   }
 }

@@ -16,8 +16,10 @@ namespace narrowgap::test {
 
 inline std::filesystem::path fixtureDir() { return NARROWGAP_TEST_FIXTURE_DIR; }
 inline std::filesystem::path shadowDir() { return NARROWGAP_TEST_SHADOW_DIR; }
-inline std::filesystem::path fixtureFile(const std::string& name) {
-  return std::filesystem::weakly_canonical(fixtureDir() / ("libnarrowgap_test_" + name + ".so"));
+inline std::filesystem::path faultyDir() { return NARROWGAP_TEST_FAULTY_DIR; }
+// A fixture by "<kind>_<name>", e.g. "collision_dummy": libnarrowgap_collision_dummy.so.
+inline std::filesystem::path fixtureFile(const std::string& kind_and_name) {
+  return std::filesystem::weakly_canonical(fixtureDir() / ("libnarrowgap_" + kind_and_name + ".so"));
 }
 
 // Sets (or unsets, for nullopt) an environment variable for one scope.
@@ -68,7 +70,7 @@ class TempDir {
 
 // Writes a file named like a plugin that is only text.
 inline std::filesystem::path writeNotALibrary(const std::filesystem::path& folder) {
-  const auto file = folder / "libnarrowgap_test_not_a_library.so";
+  const auto file = folder / "libnarrowgap_collision_not_a_library.so";
   std::ofstream out(file);
   out << "This file is named like a plugin but is plain text, long enough to hold an ELF header.\n";
   return file;

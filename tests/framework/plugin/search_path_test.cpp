@@ -41,7 +41,7 @@ TEST(SearchPath, DiscoverDefaultHonoursNarrowgapPluginPath) {
   const PluginRegistry registry = PluginRegistry::discoverDefault();
   const LoadedPlugin* p = registry.find(PluginKind::kPlanner, "dummy");
   ASSERT_NE(p, nullptr);
-  EXPECT_EQ(p->file, test::fixtureFile("dummy_planner"));
+  EXPECT_EQ(p->file, test::fixtureFile("planner_dummy"));
 }
 
 }  // namespace
