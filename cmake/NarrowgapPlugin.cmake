@@ -1,5 +1,9 @@
 # narrowgap_add_plugin(<name> SOURCES <src>... [LIBRARIES <lib>...])
 #
+# <name> is <kind>_<plugin name>, e.g. planner_grid for the planner "grid":
+# the host loads only files named libnarrowgap_<kind>_<plugin name>.so (kind
+# collision, ik or planner) whose descriptor holds that kind and name.
+#
 # Builds the plugin library narrowgap_<name> (file libnarrowgap_<name>.so) as a
 # MODULE (loaded with dlopen, never linked), with hidden visibility so that
 # only the entry point is exported, into the folder where the host looks for
@@ -24,6 +28,10 @@ function(narrowgap_add_plugin name)
   endif()
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "narrowgap_add_plugin(${name}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT name MATCHES "^(collision|ik|planner)_[A-Za-z0-9_-]+$")
+    message(FATAL_ERROR "narrowgap_add_plugin(${name}): the name must be <kind>_<plugin name> with <kind> "
+                        "collision, ik or planner (e.g. planner_grid); the host loads no other file")
   endif()
   include(GNUInstallDirs)
   set(install_dir "${NARROWGAP_PLUGIN_INSTALL_DIR}")

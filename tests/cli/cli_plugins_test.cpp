@@ -31,7 +31,7 @@ std::string fixtureFolder(int i) {
 TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReasons) {
   ScratchDir extra;
   const std::string garbage =
-      extra.write("libnarrowgap_test_text.so", "plain text pretending to be a plugin, long enough for an ELF header\n")
+      extra.write("libnarrowgap_collision_text.so", "plain text pretending to be a plugin, long enough for an ELF header\n")
           .string();
   const CliResult r = runCli({"plugins"}, {{"NARROWGAP_PLUGIN_PATH", fixturePluginPath() + ":" + extra.path().string()}});
   ASSERT_EQ(r.status, 0) << r.output;
@@ -42,21 +42,21 @@ TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReason
   // Name, version, summary and file in columns (their widths follow the longest entries).
   const std::regex listed("\n  dummy +1\\.0\\.0 +test fixture: a world without obstacles +" +
                           std::regex_replace(fixtures, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                          "/libnarrowgap_test_dummy_collision\\.so\n");
+                          "/libnarrowgap_collision_dummy\\.so\n");
   EXPECT_TRUE(std::regex_search(r.output, listed)) << r.output;
-  EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_test_dummy_ik.so"));
-  EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_test_dummy_planner.so"));
+  EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_ik_dummy.so"));
+  EXPECT_THAT(r.output, HasSubstr(fixtures + "/libnarrowgap_planner_dummy.so"));
   EXPECT_THAT(r.output, HasSubstr("refused:"));
 
   const auto reason = [&](const std::string& file) { return lineFor(r.output, file); };
-  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_api_two.so"), HasSubstr("built against plugin API 2."));
-  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_newer_minor.so"), HasSubstr("newer than this host's"));
-  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_odd_kind.so"), HasSubstr("unknown kind"));
-  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_no_factory.so"), HasSubstr("no create_collision factory"));
-  EXPECT_THAT(reason(fixtures + "/libnarrowgap_test_plain.so"), HasSubstr("no entry point"));
-  EXPECT_THAT(reason(fixtureFolder(1) + "/libnarrowgap_test_dummy_collision_again.so"),
-              HasSubstr("shadowed by " + fixtures + "/libnarrowgap_test_dummy_collision.so"));
-  EXPECT_THAT(reason(garbage), HasSubstr("cannot load"));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_collision_api_two.so"), HasSubstr("built against plugin API 2."));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_collision_newer_minor.so"), HasSubstr("newer than this host's"));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_collision_odd_kind.so"), HasSubstr("unknown kind"));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_collision_no_factory.so"), HasSubstr("no create_collision factory"));
+  EXPECT_THAT(reason(fixtures + "/libnarrowgap_collision_plain.so"), HasSubstr("no entry point"));
+  EXPECT_THAT(reason(fixtureFolder(1) + "/libnarrowgap_collision_dummy.so"),
+              HasSubstr("shadowed by " + fixtures + "/libnarrowgap_collision_dummy.so"));
+  EXPECT_THAT(reason(garbage), HasSubstr("not an ELF shared library"));
   // The search path is listed, the extra folder last.
   EXPECT_THAT(r.output, HasSubstr("  " + extra.path().string() + "\n"));
 }
@@ -64,7 +64,7 @@ TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReason
 TEST(CliPlugins, TestFixturesAreNotInTheRealPluginFolder) {
   const CliResult r = runCli({"plugins"});
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_THAT(r.output, Not(HasSubstr("libnarrowgap_test_")));
+  EXPECT_THAT(r.output, Not(HasSubstr("test fixture")));
 }
 
 // An installed copy (bin/narrowgap, lib/libnarrowgap_framework, plugins in
@@ -77,8 +77,8 @@ TEST(CliPlugins, AnInstalledCopyLoadsThePluginsNextToItsFrameworkLibrary) {
   fs::create_directories(prefix.path() / "lib" / "narrowgap" / "plugins");
   fs::copy_file(NARROWGAP_CLI, prefix.path() / "bin" / "narrowgap");
   fs::copy_file(NARROWGAP_FRAMEWORK_LIBRARY, prefix.path() / "lib" / NARROWGAP_FRAMEWORK_SONAME);
-  const fs::path plugin = prefix.path() / "lib" / "narrowgap" / "plugins" / "libnarrowgap_test_dummy_ik.so";
-  fs::copy_file(fs::path(fixtureFolder(0)) / "libnarrowgap_test_dummy_ik.so", plugin);
+  const fs::path plugin = prefix.path() / "lib" / "narrowgap" / "plugins" / "libnarrowgap_ik_dummy.so";
+  fs::copy_file(fs::path(fixtureFolder(0)) / "libnarrowgap_ik_dummy.so", plugin);
   // The copied executable still carries the build tree's RUNPATH; LD_LIBRARY_PATH wins over it.
   const CliResult r = runProgram((prefix.path() / "bin" / "narrowgap").string(), {"plugins"},
                                  {{"LD_LIBRARY_PATH", (prefix.path() / "lib").string()}});

@@ -1,6 +1,7 @@
 #include "checked_backends.h"
 
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <utility>
 
@@ -41,7 +42,9 @@ class Guard {
 std::string number(double v) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "+infinity" : "-infinity";
-  return std::to_string(v);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
 }
 
 // NaN is never a distance; -infinity neither; +infinity means "none in range".

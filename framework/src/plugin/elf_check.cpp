@@ -170,11 +170,13 @@ std::optional<std::string> elfRefusalReason(const std::filesystem::path& path) {
   std::vector<Shdr> sections;
   if (eh.e_shoff != 0) {
     if (eh.e_shentsize != sizeof(Shdr)) return "corrupt ELF header: section header size " + std::to_string(eh.e_shentsize);
-    Shdr first{};
-    if (!tableFits(eh.e_shoff, 1, sizeof(Shdr), size) || !file.readAt(&first, sizeof first, eh.e_shoff)) {
-      return truncated("the section header table", endOf(eh.e_shoff, sizeof(Shdr)), size);
+    if (section_count == 0) {  // extended numbering: the count is in section 0
+      Shdr first{};
+      if (!tableFits(eh.e_shoff, 1, sizeof(Shdr), size) || !file.readAt(&first, sizeof first, eh.e_shoff)) {
+        return truncated("the section header table", endOf(eh.e_shoff, sizeof(Shdr)), size);
+      }
+      section_count = first.sh_size;
     }
-    if (section_count == 0) section_count = first.sh_size;  // extended numbering: the count is in section 0
     if (!tableFits(eh.e_shoff, section_count, sizeof(Shdr), size)) {
       return truncated("the section header table (" + std::to_string(section_count) + " entries)",
                        endOf(eh.e_shoff, tableBytes(section_count, sizeof(Shdr))), size);
