@@ -2,6 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -33,6 +35,10 @@ TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReason
   const std::string garbage =
       extra.write("libnarrowgap_collision_text.so", "plain text pretending to be a plugin, long enough for an ELF header\n")
           .string();
+  // A copy of a real plugin cut in half: dlopen of it used to kill the host with SIGBUS.
+  std::ifstream real(fixtureFolder(0) + "/libnarrowgap_ik_dummy.so", std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(real), std::istreambuf_iterator<char>()};
+  const std::string truncated = extra.write("libnarrowgap_ik_truncated.so", bytes.substr(0, bytes.size() / 2)).string();
   const CliResult r = runCli({"plugins"}, {{"NARROWGAP_PLUGIN_PATH", fixturePluginPath() + ":" + extra.path().string()}});
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("collision plugins:"));
@@ -57,6 +63,7 @@ TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReason
   EXPECT_THAT(reason(fixtureFolder(1) + "/libnarrowgap_collision_dummy.so"),
               HasSubstr("shadowed by " + fixtures + "/libnarrowgap_collision_dummy.so"));
   EXPECT_THAT(reason(garbage), HasSubstr("not an ELF shared library"));
+  EXPECT_THAT(reason(truncated), HasSubstr("truncated or corrupt ELF file"));
   // The search path is listed, the extra folder last.
   EXPECT_THAT(r.output, HasSubstr("  " + extra.path().string() + "\n"));
 }

@@ -81,3 +81,15 @@ target_compile_definitions(plugin_registry_test PRIVATE
   NARROWGAP_TEST_BUILD_PLUGIN_DIR="${NARROWGAP_PLUGIN_BUILD_DIR}")
 get_property(fixture_targets GLOBAL PROPERTY NARROWGAP_TEST_PLUGIN_TARGETS)
 add_dependencies(plugin_registry_test ${fixture_targets})
+
+# `narrowgap run` with a fixture plugin that fails on request (a process test).
+narrowgap_add_test(plugin_failure_cli_test
+  SOURCES plugin_failure_cli_test.cpp
+  LIBRARIES narrowgap::framework
+  LABELS framework plugin cli)
+target_compile_definitions(plugin_failure_cli_test PRIVATE
+  NARROWGAP_TEST_CLI="$<TARGET_FILE:narrowgap>"
+  NARROWGAP_TEST_FIXTURE_DIR="${fixture_dir}"
+  NARROWGAP_TEST_SHADOW_DIR="${shadow_dir}"
+  NARROWGAP_TEST_FAULTY_DIR="${faulty_dir}")
+add_dependencies(plugin_failure_cli_test narrowgap narrowgap_runtime ${fixture_targets})
