@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <numbers>
 #include <random>
@@ -702,14 +703,25 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
 template <typename Worker, typename MakeWorker, typename Work>
 void parallelFor(int count, int threads, MakeWorker make_worker, Work work) {
   std::atomic<int> next{0};
+  // The first exception of any worker (a plugin's PluginError, say) stops
+  // the others and is rethrown here: escaping a std::thread it would abort.
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
   const auto loop = [&] {
-    Worker worker = make_worker();
-    for (int i = next++; i < count && !interruptRequested(); i = next++) work(worker, i);
+    try {
+      Worker worker = make_worker();
+      for (int i = next++; i < count && !interruptRequested(); i = next++) work(worker, i);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = count;
+    }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(loop);
   loop();
   for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 void addCounters(Counters& to, const Counters& from) {

@@ -20,13 +20,13 @@ struct CliRun {
   std::string output;
 };
 
-CliRun runWithFaultyCollision(const std::string& fault, const test::TempDir& dir) {
+CliRun runWithFaultyCollision(const std::string& fault, const test::TempDir& dir, int threads = 1) {
   const auto log = dir.path() / ("run-" + fault + ".log");
   const std::string command = "NARROWGAP_PLUGIN_PATH='" + test::faultyDir().string() + "' '" NARROWGAP_TEST_CLI "' run '" +
                               NARROWGAP_SOURCE_DIR "/tests/data/studies/minimal.yaml' --quiet --out '" +
                               (dir.path() / ("out-" + fault)).string() +
                               "' --set stack.collision.plugin=faulty --set stack.collision.options.fault=" + fault +
-                              " --set parameters.threads=1 > '" + log.string() + "' 2>&1";
+                              " --set parameters.threads=" + std::to_string(threads) + " > '" + log.string() + "' 2>&1";
   const int raw = std::system(command.c_str());
   CliRun run;
   run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
@@ -48,6 +48,15 @@ TEST(PluginFailureCli, AnExceptionEndsTheRunWithStatusOneNamingThePlugin) {
   const CliRun run = runWithFaultyCollision("throw", dir);
   EXPECT_EQ(run.status, 1) << run.output;
   EXPECT_THAT(run.output, HasSubstr("plugin faulty failed: sphereDistance threw: sphere query exploded"));
+}
+
+TEST(PluginFailureCli, AnExceptionInAWorkerThreadEndsTheRunWithStatusOne) {
+  // Thrown in a worker of the angle search, not the main thread: escaping
+  // its std::thread it would abort the process (134).
+  test::TempDir dir;
+  const CliRun run = runWithFaultyCollision("throw_clone_in_thread", dir, 2);
+  EXPECT_EQ(run.status, 1) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("plugin faulty failed: clone threw: no clone in a worker")) << run.output;
 }
 
 }  // namespace
