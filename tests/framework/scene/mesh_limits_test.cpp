@@ -235,5 +235,29 @@ TEST(MeshLimits, TrianglesFileSizeAndExtent) {
   expectRefused("/dev/zero", "expected a mesh file, got a directory or device");
 }
 
+TEST(MeshLimits, EveryFuzzFindingIsRefusedOrReadNeverACrash) {
+  // The inputs the fuzz campaign saved (fuzz/regressions/TARGET/, where
+  // assimp hung, crashed or aborted on them; docs/reliability.md): each is
+  // now either read as a valid mesh or refused with an InputError naming
+  // the file. A crash, a hang or another exception fails the test.
+  const fs::path root = fs::path(NARROWGAP_SOURCE_DIR) / "fuzz/regressions";
+  int tried = 0;
+  for (const auto& target : fs::directory_iterator(root)) {
+    if (!target.is_directory()) continue;
+    for (const auto& entry : fs::directory_iterator(target.path())) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".ply" && ext != ".stl" && ext != ".obj") continue;
+      ++tried;
+      try {
+        const auto mesh = loadMesh(entry.path());
+        EXPECT_TRUE(mesh != nullptr) << entry.path();
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), entry.path().string()) << e.what();
+      }
+    }
+  }
+  EXPECT_GE(tried, 7) << "the saved findings are missing from " << root;
+}
+
 }  // namespace
 }  // namespace narrowgap
