@@ -13,6 +13,7 @@ the reason from result.json, then the run's own output when it failed.
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -24,7 +25,7 @@ def main():
     parser.add_argument("--narrowgap", required=True, help="the narrowgap executable")
     parser.add_argument("--study", required=True)
     parser.add_argument("--expected", required=True, choices=sorted(EXIT_OF))
-    parser.add_argument("--out", required=True, help="result folder (its result.json is removed first)")
+    parser.add_argument("--out", required=True, help="result folder under the build tree (removed first)")
     parser.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE")
     args = parser.parse_args()
 
@@ -33,8 +34,10 @@ def main():
     for s in args.sets:
         cmd += ["--set", s]
     result_file = os.path.join(args.out, "result.json")
-    if os.path.exists(result_file):
-        os.remove(result_file)  # a run that writes nothing must not be judged by an old result
+    # The test's own scratch folder, removed whole: a run that writes nothing
+    # must not be judged by an old result, and narrowgap refuses a folder
+    # holding a result it did not write whole (issue 13).
+    shutil.rmtree(args.out, ignore_errors=True)
     proc = subprocess.run(cmd, capture_output=True, text=True)
     result = {}
     if os.path.exists(result_file):
