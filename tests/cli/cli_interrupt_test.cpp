@@ -29,6 +29,12 @@ std::vector<std::string> slowArgs(const std::string& command, const fs::path& ou
   return args;
 }
 
+// An interrupted process exits from the middle of its work, with what it had
+// allocated still held: LeakSanitizer, when the tests run under it, would
+// report that (or, seen here, crash in its tracer) though nothing leaks in a
+// run that ends. Leak checking is off for the interrupted child only.
+const EnvChanges kInterruptedChildEnv = {{"ASAN_OPTIONS", std::string("detect_leaks=0")}};
+
 std::string readFile(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::stringstream s;
@@ -52,7 +58,7 @@ void expectNoScratch(const fs::path& dir) {
 TEST(CliInterrupt, SigintDuringTheSearchWritesNothingAndExits130) {
   ScratchDir dir;
   const fs::path out = dir.path() / "result";
-  RunningProgram child(NARROWGAP_CLI, slowArgs("run", out));
+  RunningProgram child(NARROWGAP_CLI, slowArgs("run", out), kInterruptedChildEnv);
   ASSERT_TRUE(child.waitFor("wrist angles")) << child.output();
   child.signal(SIGINT);
   const CliResult r = child.finish();
@@ -72,7 +78,7 @@ TEST(CliInterrupt, SigtermLeavesTheEarlierResultAsItWasAndExits143) {
   const std::string result = readFile(out / "result.json");
   const std::string marker = readFile(out / ".narrowgap-result");
 
-  RunningProgram child(NARROWGAP_CLI, slowArgs("run", out));
+  RunningProgram child(NARROWGAP_CLI, slowArgs("run", out), kInterruptedChildEnv);
   ASSERT_TRUE(child.waitFor("wrist angles")) << child.output();
   child.signal(SIGTERM);
   const CliResult r = child.finish();
@@ -87,7 +93,7 @@ TEST(CliInterrupt, SigtermLeavesTheEarlierResultAsItWasAndExits143) {
 TEST(CliInterrupt, CompareKeepsTheFinishedRunsAndWritesNoTable) {
   ScratchDir dir;
   const fs::path out = dir.path() / "cmp";
-  RunningProgram child(NARROWGAP_CLI, slowArgs("compare", out));
+  RunningProgram child(NARROWGAP_CLI, slowArgs("compare", out), kInterruptedChildEnv);
   ASSERT_TRUE(child.waitFor("compare runs 1/2")) << child.output();  // the first run is finished
   child.signal(SIGINT);
   const CliResult r = child.finish();
