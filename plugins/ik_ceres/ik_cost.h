@@ -95,7 +95,6 @@ class IkCost final : public ceres::CostFunction {
   mutable Eigen::VectorXd q_;
   mutable std::vector<double> cached_x_;
   mutable bool cache_valid_ = false;
-  mutable bool shapes_current_ = false;
   mutable Eigen::MatrixXd J6_, J3_, J3b_;
   mutable std::vector<ShapeDistance> obstacle_out_, self_out_;
   mutable std::vector<int> self_order_;
