@@ -35,26 +35,6 @@ std::vector<std::string> slowArgs(const std::string& command, const fs::path& ou
 // run that ends. Leak checking is off for the interrupted child only.
 const EnvChanges kInterruptedChildEnv = {{"ASAN_OPTIONS", std::string("detect_leaks=0")}};
 
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> entries(const fs::path& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-void expectNoScratch(const fs::path& dir) {
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << "left behind: " << e.path();
-  }
-}
-
 TEST(CliInterrupt, SigintDuringTheSearchWritesNothingAndExits130) {
   ScratchDir dir;
   const fs::path out = dir.path() / "result";

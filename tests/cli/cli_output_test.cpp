@@ -33,26 +33,6 @@ std::vector<std::string> quickRun(const fs::path& out, std::vector<std::string> 
   return args;
 }
 
-std::string readFile(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> entries(const fs::path& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-void expectNoScratch(const fs::path& dir) {
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << "left behind: " << e.path();
-  }
-}
-
 bool ranAndWrote(const CliResult& r, const fs::path& out) {
   return (r.status == 0 || r.status == 3) && fs::exists(out / "result.json") && fs::exists(out / ".narrowgap-result");
 }

@@ -1,6 +1,8 @@
 // Runs the built `narrowgap` and captures what it prints and its exit status.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -70,5 +72,16 @@ class ScratchDir {
  private:
   std::filesystem::path path_;
 };
+
+// The whole content of a file ("" when it cannot be read).
+std::string readFile(const std::filesystem::path& file);
+// The names in a folder, sorted.
+std::vector<std::string> entries(const std::filesystem::path& dir);
+// Fails the test for every result scratch (`.partial`) left anywhere under dir.
+inline void expectNoScratch(const std::filesystem::path& dir) {
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << "left behind: " << e.path();
+  }
+}
 
 }  // namespace narrowgap::test
