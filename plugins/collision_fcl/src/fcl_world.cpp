@@ -130,6 +130,11 @@ bool segmentHitsBox(const Vec3& a, const Vec3& b, const Vec3& half) {
   return true;
 }
 
+// The index of the unordered shape pair {a, b} in WorldModel::pair_begin, n shapes.
+std::size_t shapePairKey(int a, int b, std::size_t n) {
+  return static_cast<std::size_t>(std::min(a, b)) * n + static_cast<std::size_t>(std::max(a, b));
+}
+
 Aabb boxAround(const Vec3& a, const Vec3& b, double r) {
   Aabb box;
   box.min_mm = a.cwiseMin(b).array() - r;
@@ -273,15 +278,14 @@ FclWorld::FclWorld(const CollisionSetup& setup, const PluginOptions& options) {
     }
   }
   model->self_pairs = setup.body->self_pairs;
-  const auto key = [n](int a, int b) { return static_cast<std::size_t>(std::min(a, b)) * n + std::max(a, b); };
   model->pair_begin.assign(static_cast<std::size_t>(n) * n + 1, 0);
-  for (const auto& [i, j] : model->self_pairs) ++model->pair_begin[key(i, j) + 1];
+  for (const auto& [i, j] : model->self_pairs) ++model->pair_begin[shapePairKey(i, j, n) + 1];
   for (std::size_t k = 1; k < model->pair_begin.size(); ++k) model->pair_begin[k] += model->pair_begin[k - 1];
   model->self_pair_ids.resize(model->self_pairs.size());
   std::vector<int> fill(model->pair_begin.begin(), model->pair_begin.end() - 1);
   for (int p = 0; p < static_cast<int>(model->self_pairs.size()); ++p) {
     const auto& [i, j] = model->self_pairs[p];
-    model->self_pair_ids[fill[key(i, j)]++] = p;
+    model->self_pair_ids[fill[shapePairKey(i, j, n)]++] = p;
   }
   model->tree = ObstacleTree(boxes);
   model_ = std::move(model);
@@ -654,7 +658,7 @@ void FclWorld::selfDistances(double max_distance_mm, std::vector<ShapeDistance>&
       const double end = body_[sa].box_W.max_mm[axis] + reach;
       for (std::size_t b = a + 1; b < n && start(sweep_order_[b]) <= end; ++b) {
         const int sb = sweep_order_[b];
-        const std::size_t key = static_cast<std::size_t>(std::min(sa, sb)) * n + std::max(sa, sb);
+        const std::size_t key = shapePairKey(sa, sb, n);
         const int first = model_->pair_begin[key];
         const int last = model_->pair_begin[key + 1];
         if (first == last || aabbDistanceSq(body_[sa].box_W, body_[sb].box_W) > reach * reach) continue;
