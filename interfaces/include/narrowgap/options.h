@@ -1,8 +1,11 @@
 // Options handed to a plugin's factory: the `options:` map of a stack entry in
 // the study file, as scalar strings with typed accessors.
 //
-// A plugin reads every option it knows through get(), then calls
-// rejectUnknown(). Any problem throws OptionsError naming the key, what was
+// A plugin reads every option it knows through get() (or getInRange(),
+// getChoice()), then calls rejectUnknown(): every key read is recorded, in the
+// order read, so the keys a plugin accepts are written once, where they are
+// read, and listed from there when a study names one it does not. Any problem
+// throws OptionsError naming the key, what was
 // expected and what was given; the host adds the study file and line (kept in
 // `where`) and reports it as bad input (exit status 2).
 #pragma once
@@ -10,7 +13,6 @@
 #include <algorithm>
 #include <charconv>
 #include <map>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -48,7 +50,7 @@ class PluginOptions {
   template <typename T>
   T get(const std::string& key, const T& fallback) const {
     const auto it = values_.find(key);
-    used_.insert(key);
+    if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.push_back(key);
     if (it == values_.end()) return fallback;
     return parse<T>(key, it->second);
   }
@@ -76,16 +78,15 @@ class PluginOptions {
     return v;
   }
 
-  // Throws for the first key that no get() asked for. `known` lists every
-  // option the plugin accepts, for the message.
-  void rejectUnknown(const std::vector<std::string>& known) const {
-    for (const auto& [key, value] : values_) {
-      if (used_.count(key)) continue;
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      fail(key, "unknown option; expected one of: " + (list.empty() ? std::string("(none)") : list));
-    }
-  }
+  // Throws for the first key that no get() asked for, listing the keys read.
+  void rejectUnknown() const { rejectUnread(asked_); }
+
+  // The same, listing `known` in the message instead (plugins written before
+  // the reads were recorded).
+  void rejectUnknown(const std::vector<std::string>& known) const { rejectUnread(known); }
+
+  // The keys get() was asked for so far, in the order first asked.
+  const std::vector<std::string>& keysRead() const { return asked_; }
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const {
     const auto it = values_.find(key);
@@ -93,6 +94,15 @@ class PluginOptions {
   }
 
  private:
+  void rejectUnread(const std::vector<std::string>& listed) const {
+    for (const auto& [key, value] : values_) {
+      if (std::find(asked_.begin(), asked_.end(), key) != asked_.end()) continue;
+      std::string list;
+      for (const auto& k : listed) list += (list.empty() ? "" : ", ") + k;
+      fail(key, "unknown option; expected one of: " + (list.empty() ? std::string("(none)") : list));
+    }
+  }
+
   template <typename T>
   T parse(const std::string& key, const Value& v) const {
     if constexpr (std::is_same_v<T, std::string>) {
@@ -115,7 +125,7 @@ class PluginOptions {
   }
 
   std::map<std::string, Value> values_;
-  mutable std::set<std::string> used_;
+  mutable std::vector<std::string> asked_;
 };
 
 }  // namespace narrowgap
