@@ -42,7 +42,7 @@ function(narrowgap_add_plugin name)
   if(NOT build_dir)
     set(build_dir "${CMAKE_BINARY_DIR}/${install_dir}")
   endif()
-  # In this repository the framework library is two folders up; installed
+  # In this repository the model and interfaces libraries are two folders up; installed
   # elsewhere, it is in the narrowgap package's library folder.
   set(rpath "$ORIGIN/../..")
   if(DEFINED narrowgap_LIBRARY_DIR)
@@ -51,7 +51,7 @@ function(narrowgap_add_plugin name)
 
   set(target narrowgap_${name})
   add_library(${target} MODULE ${ARG_SOURCES})
-  target_link_libraries(${target} PRIVATE narrowgap::framework ${ARG_LIBRARIES})
+  target_link_libraries(${target} PRIVATE narrowgap::interfaces ${ARG_LIBRARIES})
   set_target_properties(${target} PROPERTIES
     PREFIX "lib"
     CXX_VISIBILITY_PRESET hidden

@@ -20,7 +20,7 @@ target_compile_definitions(cli_test PRIVATE
   NARROWGAP_CLI="$<TARGET_FILE:narrowgap>"
   NARROWGAP_TEST_PLUGIN_PATH="${fixture_path}"
   NARROWGAP_TEST_VERSION="${PROJECT_VERSION}"
-  NARROWGAP_FRAMEWORK_LIBRARY="$<TARGET_FILE:narrowgap_framework>"
-  NARROWGAP_FRAMEWORK_SONAME="$<TARGET_SONAME_FILE_NAME:narrowgap_framework>")
+  NARROWGAP_APP_LIBRARY="$<TARGET_FILE:narrowgap_app>"
+  NARROWGAP_APP_SONAME="$<TARGET_SONAME_FILE_NAME:narrowgap_app>")
 # $<TARGET_FILE> in a definition adds no build dependency: name them.
 add_dependencies(cli_test narrowgap ${fixture_targets})

@@ -74,16 +74,16 @@ TEST(CliPlugins, TestFixturesAreNotInTheRealPluginFolder) {
   EXPECT_THAT(r.output, Not(HasSubstr("test fixture")));
 }
 
-// An installed copy (bin/narrowgap, lib/libnarrowgap_framework, plugins in
+// An installed copy (bin/narrowgap, lib/libnarrowgap_app, plugins in
 // lib/narrowgap/plugins) finds its own plugins through the library's place,
 // and does not load the build tree's.
-TEST(CliPlugins, AnInstalledCopyLoadsThePluginsNextToItsFrameworkLibrary) {
+TEST(CliPlugins, AnInstalledCopyLoadsThePluginsNextToItsAppLibrary) {
   namespace fs = std::filesystem;
   ScratchDir prefix;
   fs::create_directories(prefix.path() / "bin");
   fs::create_directories(prefix.path() / "lib" / "narrowgap" / "plugins");
   fs::copy_file(NARROWGAP_CLI, prefix.path() / "bin" / "narrowgap");
-  fs::copy_file(NARROWGAP_FRAMEWORK_LIBRARY, prefix.path() / "lib" / NARROWGAP_FRAMEWORK_SONAME);
+  fs::copy_file(NARROWGAP_APP_LIBRARY, prefix.path() / "lib" / NARROWGAP_APP_SONAME);
   const fs::path plugin = prefix.path() / "lib" / "narrowgap" / "plugins" / "libnarrowgap_ik_dummy.so";
   fs::copy_file(fs::path(fixtureFolder(0)) / "libnarrowgap_ik_dummy.so", plugin);
   // The copied executable still carries the build tree's RUNPATH; LD_LIBRARY_PATH wins over it.

@@ -7,7 +7,7 @@
 // read, and listed from there when a study names one it does not. Any problem
 // throws OptionsError naming the key, what was
 // expected and what was given; the host adds the study file and line (kept in
-// `where`) and reports it as bad input (exit status 2).
+// `where`, a SourceLocation) and reports it as bad input (exit status 2).
 #pragma once
 
 #include <algorithm>
@@ -18,29 +18,33 @@
 #include <system_error>
 #include <vector>
 
+#include "narrowgap/source_location.h"
+
 namespace narrowgap {
 
 class OptionsError : public std::runtime_error {
  public:
-  OptionsError(std::string key, std::string where, const std::string& message)
+  OptionsError(std::string key, SourceLocation where, const std::string& message)
       : std::runtime_error(message), key_(std::move(key)), where_(std::move(where)) {}
   const std::string& key() const { return key_; }
-  // "file:line" of the offending key, or empty when the option was not in a file.
-  const std::string& where() const { return where_; }
+  // Where the offending key was written; empty when it was not in a file.
+  const SourceLocation& location() const { return where_; }
+  // The same as printed, "file:line".
+  std::string where() const { return where_.str(); }
 
  private:
   std::string key_;
-  std::string where_;
+  SourceLocation where_;
 };
 
 class PluginOptions {
  public:
   struct Value {
-    std::string text;   // the scalar as written
-    std::string where;  // "file:line", or empty
+    std::string text;      // the scalar as written
+    SourceLocation where;  // where it was written, or empty
   };
 
-  void set(const std::string& key, std::string text, std::string where = {}) {
+  void set(const std::string& key, std::string text, SourceLocation where = {}) {
     values_[key] = Value{std::move(text), std::move(where)};
   }
   bool has(const std::string& key) const { return values_.count(key) != 0; }
@@ -90,7 +94,7 @@ class PluginOptions {
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const {
     const auto it = values_.find(key);
-    throw OptionsError(key, it == values_.end() ? std::string() : it->second.where, key + ": " + message);
+    throw OptionsError(key, it == values_.end() ? SourceLocation{} : it->second.where, key + ": " + message);
   }
 
  private:

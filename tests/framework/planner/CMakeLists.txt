@@ -17,7 +17,7 @@ narrowgap_add_test(planner_benchmark_log_test
   SOURCES benchmark_log_test.cpp
   LIBRARIES narrowgap::framework
   LABELS unit)
-target_include_directories(planner_benchmark_log_test PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/planner)
+target_include_directories(planner_benchmark_log_test PRIVATE ${PROJECT_SOURCE_DIR}/framework/app/src/run)
 
 # The insertion planner's steps on hand-made worlds (fcl for the distances).
 narrowgap_add_test(planner_insertion_steps_test

@@ -1,6 +1,6 @@
 // The insertion planner's steps on small hand-made worlds, each against a
 // value worked out by hand (insertion_steps.h).
-#include "narrowgap/planner/insertion_steps.h"
+#include "narrowgap/insertion/insertion_steps.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
-#include "narrowgap/planner/study_setup.h"
+#include "narrowgap/run/study_setup.h"
 #include "narrowgap/plugin/registry.h"
 
 namespace narrowgap {

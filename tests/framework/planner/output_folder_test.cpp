@@ -14,8 +14,8 @@
 #include <unistd.h>
 
 #include "narrowgap/interrupt.h"
-#include "narrowgap/planner/output_folder.h"
-#include "narrowgap/planner/study_runner.h"
+#include "narrowgap/run/output_folder.h"
+#include "narrowgap/run/study_runner.h"
 
 namespace narrowgap {
 namespace {

@@ -1,8 +1,8 @@
-#include "narrowgap/planner/path_resampling.h"
+#include "narrowgap/insertion/path_resampling.h"
 
 #include <gtest/gtest.h>
 
-#include "narrowgap/planner/gap_region.h"
+#include "narrowgap/insertion/gap_region.h"
 
 namespace narrowgap {
 namespace {

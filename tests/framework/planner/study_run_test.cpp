@@ -14,9 +14,9 @@
 #include "narrowgap/error.h"
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
-#include "narrowgap/planner/insertion_planner.h"
-#include "narrowgap/planner/study_runner.h"
-#include "narrowgap/planner/study_setup.h"
+#include "narrowgap/insertion/insertion_planner.h"
+#include "narrowgap/run/study_runner.h"
+#include "narrowgap/run/study_setup.h"
 #include "narrowgap/study/study.h"
 
 namespace narrowgap {

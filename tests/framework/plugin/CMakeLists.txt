@@ -67,13 +67,12 @@ narrowgap_add_test(plugin_registry_test
     search_path_test.cpp
     require_test.cpp
     create_test.cpp
-    nearest_name_test.cpp
     file_name_test.cpp
     elf_check_test.cpp
     checked_backends_test.cpp
   LIBRARIES narrowgap::framework
   LABELS framework plugin)
-target_include_directories(plugin_registry_test PRIVATE "${PROJECT_SOURCE_DIR}/framework/src/plugin")
+target_include_directories(plugin_registry_test PRIVATE "${PROJECT_SOURCE_DIR}/framework/app/src/plugin")
 target_compile_definitions(plugin_registry_test PRIVATE
   NARROWGAP_TEST_FIXTURE_DIR="${fixture_dir}"
   NARROWGAP_TEST_SHADOW_DIR="${shadow_dir}"

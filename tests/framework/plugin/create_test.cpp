@@ -48,7 +48,7 @@ TEST_F(CreateTest, CreatesIkAndPlanner) {
 
 TEST_F(CreateTest, BadOptionBecomesInputErrorAtTheOptionsPlace) {
   PluginOptions options;
-  options.set("tolerance", "42", "studies/gap.yaml:31");
+  options.set("tolerance", "42", {"studies/gap.yaml", 31});
   try {
     registry_.createCollision("dummy", collisionSetup(), options);
     FAIL() << "no InputError";
@@ -63,7 +63,7 @@ TEST_F(CreateTest, BadOptionBecomesInputErrorAtTheOptionsPlace) {
 
 TEST_F(CreateTest, UnknownOptionBecomesInputError) {
   PluginOptions options;
-  options.set("colour", "red", "s.yaml:3");
+  options.set("colour", "red", {"s.yaml", 3});
   try {
     registry_.createIk("dummy", IkSetup{}, options);
     FAIL() << "no InputError";

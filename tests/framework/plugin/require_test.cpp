@@ -12,7 +12,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 
 InputError requireError(const PluginRegistry& registry, PluginKind kind, const std::string& name,
-                        const std::string& where) {
+                        const SourceLocation& where) {
   try {
     registry.require(kind, name, where);
   } catch (const InputError& e) {
@@ -33,7 +33,7 @@ TEST_F(RequireTest, ReturnsAKnownPlugin) {
 }
 
 TEST_F(RequireTest, UnknownNameNamesThePlaceTheListAndTheNearestName) {
-  const InputError e = requireError(registry_, PluginKind::kCollision, "dumy", "studies/gap.yaml:14");
+  const InputError e = requireError(registry_, PluginKind::kCollision, "dumy", {"studies/gap.yaml", 14});
   EXPECT_EQ(e.file(), "studies/gap.yaml");
   EXPECT_EQ(e.line(), 14);
   EXPECT_EQ(e.key(), "stack.collision.plugin");
@@ -44,21 +44,21 @@ TEST_F(RequireTest, UnknownNameNamesThePlaceTheListAndTheNearestName) {
 }
 
 TEST_F(RequireTest, NoSuggestionForANameFarFromEveryPlugin) {
-  const InputError e = requireError(registry_, PluginKind::kPlanner, "bit-star-informed", "");
+  const InputError e = requireError(registry_, PluginKind::kPlanner, "bit-star-informed", {});
   EXPECT_EQ(e.key(), "stack.planner.plugin");
   EXPECT_THAT(e.what(), HasSubstr("available: dummy"));
   EXPECT_THAT(e.what(), Not(HasSubstr("did you mean")));
 }
 
 TEST_F(RequireTest, AWhereWithoutLineIsAFile) {
-  const InputError e = requireError(registry_, PluginKind::kIk, "x", "study.yaml");
+  const InputError e = requireError(registry_, PluginKind::kIk, "x", {"study.yaml", 0});
   EXPECT_EQ(e.file(), "study.yaml");
   EXPECT_EQ(e.line(), 0);
 }
 
 TEST(Require, EmptyRegistrySaysNothingWasFound) {
   const PluginRegistry registry;
-  const InputError e = requireError(registry, PluginKind::kCollision, "fcl", "");
+  const InputError e = requireError(registry, PluginKind::kCollision, "fcl", {});
   EXPECT_THAT(e.what(), HasSubstr("no collision plugins were found"));
 }
 

@@ -10,7 +10,7 @@
 
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
-#include "narrowgap/planner/progress.h"
+#include "narrowgap/run/progress.h"
 #include "narrowgap/report/html_report.h"
 #include "narrowgap/report/viewer_data.h"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "glb_validator.h"
-#include "narrowgap/planner/study_runner.h"
+#include "narrowgap/run/study_runner.h"
 #include "narrowgap/report/html_report.h"
 #include "narrowgap/report/viewer_data.h"
 

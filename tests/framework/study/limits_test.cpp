@@ -10,6 +10,7 @@
 #include <string>
 
 #include "narrowgap/manikin/builder.h"
+#include "narrowgap/manikin/manikin_file.h"
 #include "narrowgap/study/yaml_input.h"
 #include "study_test_util.h"
 

@@ -129,7 +129,7 @@ TEST(LoadStudy, Defaults) {
   EXPECT_EQ(s.stack.collision.plugin, "fcl");
   EXPECT_EQ(s.stack.ik.plugin, "ceres");
   EXPECT_EQ(s.stack.planner.plugin, "ompl");
-  EXPECT_EQ(s.stack.collision.where, (kStudies / "minimal.yaml").string()) << "not written: the file alone";
+  EXPECT_EQ(s.stack.collision.where.str(), (kStudies / "minimal.yaml").string()) << "not written: the file alone";
 
   // The contract's defaults (STUDY_FORMAT.md), written out rather than taken from StudyParameters.
   const StudyParameters& p = s.parameters;
@@ -172,27 +172,27 @@ TEST(LoadStudy, SceneIncludeRelativeToTheStudyFile) {
   EXPECT_EQ(s.mesh_sources.at("bracket").file, kData / "meshes/cube_two_objects.obj");
   EXPECT_EQ(s.scene.obstacles[2].shape.mesh->triangles.size(), 12u);
 
-  EXPECT_EQ(s.where("scene"), at(file, "scene:"));
-  EXPECT_EQ(s.where("scene.file"), at(file, "scene:"));
-  EXPECT_EQ(s.where("scene.obstacles.1"), at(scene, "name: upper_pipe"));
-  EXPECT_EQ(s.where("scene.obstacles.1.pose.position"), at(scene, "position: [600, 0, 1002]"));
-  EXPECT_EQ(s.where("scene.obstacles.7"), scene.string()) << "not written: the scene file alone";
-  EXPECT_EQ(s.where("task.goal"), at(file, "goal:"));
+  EXPECT_EQ(s.where("scene").str(), at(file, "scene:"));
+  EXPECT_EQ(s.where("scene.file").str(), at(file, "scene:"));
+  EXPECT_EQ(s.where("scene.obstacles.1").str(), at(scene, "name: upper_pipe"));
+  EXPECT_EQ(s.where("scene.obstacles.1.pose.position").str(), at(scene, "position: [600, 0, 1002]"));
+  EXPECT_EQ(s.where("scene.obstacles.7").str(), scene.string()) << "not written: the scene file alone";
+  EXPECT_EQ(s.where("task.goal").str(), at(file, "goal:"));
 }
 
 TEST(LoadStudy, LocationsOfKeys) {
   const auto file = kStudies / "full.yaml";
   const Study s = loadStudy(file);
-  EXPECT_EQ(s.where("task.goal"), at(file, "goal: [640"));
-  EXPECT_EQ(s.where("scene.obstacles.2"), at(file, "name: bracket"));
-  EXPECT_EQ(s.where("scene.obstacles.2.pose.position"), at(file, "pose: {position: [700"));
-  EXPECT_EQ(s.where("stack.collision"), at(file, "collision: {plugin: ode"));
-  EXPECT_EQ(s.where("manikin.joints.JointRightElbow"), at(file, "joints: {JointRightElbow"));
-  EXPECT_EQ(s.where("task.no_such_key"), file.string());
-  EXPECT_EQ(s.stack.collision.where, at(file, "collision: {plugin: ode"));
-  EXPECT_EQ(s.stack.ik.where, at(file, "ik: gradient"));
-  EXPECT_EQ(s.stack.planner.where, at(file, "planner:"));
-  EXPECT_EQ(s.stack.planner.options.values().at("time_limit").where, at(file, "options: {algorithm: RRTConnect"));
+  EXPECT_EQ(s.where("task.goal").str(), at(file, "goal: [640"));
+  EXPECT_EQ(s.where("scene.obstacles.2").str(), at(file, "name: bracket"));
+  EXPECT_EQ(s.where("scene.obstacles.2.pose.position").str(), at(file, "pose: {position: [700"));
+  EXPECT_EQ(s.where("stack.collision").str(), at(file, "collision: {plugin: ode"));
+  EXPECT_EQ(s.where("manikin.joints.JointRightElbow").str(), at(file, "joints: {JointRightElbow"));
+  EXPECT_EQ(s.where("task.no_such_key").str(), file.string());
+  EXPECT_EQ(s.stack.collision.where.str(), at(file, "collision: {plugin: ode"));
+  EXPECT_EQ(s.stack.ik.where.str(), at(file, "ik: gradient"));
+  EXPECT_EQ(s.stack.planner.where.str(), at(file, "planner:"));
+  EXPECT_EQ(s.stack.planner.options.values().at("time_limit").where.str(), at(file, "options: {algorithm: RRTConnect"));
   EXPECT_EQ(s.stack.collision.options.values().at("margin").text, "0.5");
 }
 

@@ -22,18 +22,18 @@ TEST(Overrides, ScalarParameters) {
   EXPECT_EQ(s.parameters.theta_step_deg, 10.0);
   EXPECT_EQ(s.parameters.d_star_mm, 5.0);
   EXPECT_EQ(s.parameters.eta, 0.5) << "the rest of the map is kept";
-  EXPECT_EQ(s.where("parameters.threads"), "--set parameters.threads");
+  EXPECT_EQ(s.where("parameters.threads").str(), "--set parameters.threads");
 }
 
 TEST(Overrides, CreatesMissingMaps) {
   const Study s =
       loadStudy(kMinimal, {"stack.collision.plugin=ode", "parameters.threads=1", "manikin.joints.JointRightElbow=45"});
   EXPECT_EQ(s.stack.collision.plugin, "ode");
-  EXPECT_EQ(s.stack.collision.where, "--set stack.collision.plugin");
+  EXPECT_EQ(s.stack.collision.where.str(), "--set stack.collision.plugin");
   EXPECT_EQ(s.stack.ik.plugin, "ceres");
   EXPECT_EQ(s.parameters.threads, 1);
   EXPECT_EQ(s.manikin.joints_deg.at("JointRightElbow"), 45.0);
-  EXPECT_EQ(s.where("manikin.joints.JointRightElbow"), "--set manikin.joints.JointRightElbow");
+  EXPECT_EQ(s.where("manikin.joints.JointRightElbow").str(), "--set manikin.joints.JointRightElbow");
 }
 
 TEST(Overrides, PluginOnAMapEntryKeepsItsOptions) {
@@ -47,7 +47,7 @@ TEST(Overrides, OptionsOfABareStackEntry) {
   const Study s = loadStudy(kFull, {"stack.ik.options.max_iterations=50"});
   EXPECT_EQ(s.stack.ik.plugin, "gradient");
   EXPECT_EQ(s.stack.ik.options.get<int>("max_iterations", 0), 50);
-  EXPECT_EQ(s.stack.ik.options.values().at("max_iterations").where, "--set stack.ik.options.max_iterations");
+  EXPECT_EQ(s.stack.ik.options.values().at("max_iterations").where.str(), "--set stack.ik.options.max_iterations");
 }
 
 TEST(Overrides, PlannerOptionAndWholeValues) {

@@ -1,0 +1,9 @@
+target_sources(narrowgap_app PRIVATE
+  benchmark_log.cpp
+  compare.cpp
+  interrupt.cpp
+  output_folder.cpp
+  progress.cpp
+  result_writer.cpp
+  study_runner.cpp
+  study_setup.cpp)

@@ -1,0 +1,266 @@
+// `narrowgap compare`: one study on several backend stacks, N seeds each.
+// Each run writes its own result folder; the table is built from those
+// result.json files, so it reports exactly what users' scripts would read.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "benchmark_log.h"
+#include "narrowgap/error.h"
+#include "narrowgap/interrupt.h"
+#include "narrowgap/run/output_folder.h"
+#include "narrowgap/run/progress.h"
+#include "narrowgap/run/study_runner.h"
+#include "narrowgap/report/html_report.h"
+
+namespace narrowgap {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+struct StackName {
+  std::string collision, ik, planner;
+  std::string label() const { return collision + "/" + ik + "/" + planner; }
+  std::string folder() const { return collision + "-" + ik + "-" + planner; }
+};
+
+StackName parseStack(const std::string& text) {
+  StackName s;
+  std::stringstream in(text);
+  std::vector<std::string> parts;
+  for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
+  if (parts.size() != 3 || std::any_of(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); })) {
+    throw InputError("", 0, "--stacks", "expected collision/ik/planner plugin names such as fcl/ceres/ompl, got '" +
+                                            text + "'");
+  }
+  return {parts[0], parts[1], parts[2]};
+}
+
+// The study with another stack: options are kept where the plugin is the
+// study's own, dropped otherwise (they belong to that plugin).
+Study withStack(const Study& study, const StackName& stack, std::uint64_t seed) {
+  Study s = study;
+  const auto swap = [](StackEntry& entry, const std::string& plugin) {
+    if (entry.plugin != plugin) entry = StackEntry{plugin, {}, entry.where};
+  };
+  swap(s.stack.collision, stack.collision);
+  swap(s.stack.ik, stack.ik);
+  swap(s.stack.planner, stack.planner);
+  s.parameters.seed = seed;
+  return s;
+}
+
+std::optional<double> number(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? std::optional<double>(j[key].get<double>()) : std::nullopt;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+json statsJson(const std::vector<double>& v) {
+  if (v.empty()) return {{"median", nullptr}, {"min", nullptr}, {"max", nullptr}};
+  return {{"median", median(v)},
+          {"min", *std::min_element(v.begin(), v.end())},
+          {"max", *std::max_element(v.begin(), v.end())}};
+}
+
+std::string cell(const json& stats, int precision) {
+  if (stats["median"].is_null()) return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << stats["median"].get<double>() << " ["
+    << stats["min"].get<double>() << ", " << stats["max"].get<double>() << "]";
+  return s.str();
+}
+
+// What a stop leaves: the runs finished, each in its folder, and no table.
+[[noreturn]] void stopWithFinished(const Interrupted& stop, const std::vector<StackRun>& rows, int all_runs,
+                                   const fs::path& dir) {
+  std::string text = stop.what();
+  text += "; finished " + std::to_string(rows.size()) + " of " + std::to_string(all_runs) + " runs";
+  if (!rows.empty()) {
+    text += " (";
+    constexpr std::size_t kNamed = 12;  // the rest are in their folders
+    for (std::size_t i = 0; i < std::min(rows.size(), kNamed); ++i) {
+      text += (i ? ", " : "") + rows[i].stack + " seed " + std::to_string(rows[i].seed) + " " + rows[i].status;
+    }
+    if (rows.size() > kNamed) text += " and " + std::to_string(rows.size() - kNamed) + " more";
+    text += "), each in its folder under " + dir.string();
+  }
+  text += "; the table (comparison.json, .csv, .log, .html) was not written";
+  throw Interrupted(stop.signalNumber(), text);
+}
+
+std::string isoTimeNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::ostringstream s;
+  s << std::put_time(&utc, "%Y-%m-%dT%H:%M:%S");
+  return s.str();
+}
+
+}  // namespace
+
+void compareStacks(const Study& study, const PluginRegistry& registry, const CompareSettings& settings) {
+  if (settings.stacks.empty()) throw InputError("", 0, "--stacks", "expected at least one stack, got none");
+  if (settings.runs < 1) {
+    throw InputError("", 0, "--runs", "expected a whole number >= 1, got " + std::to_string(settings.runs));
+  }
+  std::vector<StackName> stacks;
+  for (const auto& text : settings.stacks) stacks.push_back(parseStack(text));
+  for (const auto& s : stacks) {  // unknown plugins are bad input, before anything runs
+    registry.require(PluginKind::kCollision, s.collision, {"--stacks", 0});
+    registry.require(PluginKind::kIk, s.ik, {"--stacks", 0});
+    registry.require(PluginKind::kPlanner, s.planner, {"--stacks", 0});
+  }
+  std::ostream* log = settings.quiet ? nullptr : settings.log;
+  const OutputFolder folder = openCompareFolder(settings.output_dir, settings.force);
+
+  const auto started = std::chrono::steady_clock::now();
+  const std::string started_at = isoTimeNow();
+  std::vector<std::string> labels;
+  for (const StackName& stack : stacks) labels.push_back(stack.label());
+  std::vector<StackRun> rows;
+  json table = json::array();
+  std::ostream* progress = settings.quiet ? nullptr : settings.progress;
+  // On a terminal each run's angle bar names the run; plain logs get a line per quarter of the runs too.
+  ProgressBar bar(settings.progress_terminal ? nullptr : progress, false, "compare runs");
+  const int all_runs = static_cast<int>(stacks.size()) * settings.runs;
+  int runs_done = 0;
+  const auto stopIfAsked = [&](const char* during) {
+    if (!interruptRequested()) return;
+    try {
+      throwIfInterrupted(during);
+    } catch (const Interrupted& stop) {
+      stopWithFinished(stop, rows, all_runs, settings.output_dir);
+    }
+  };
+  for (const StackName& stack : stacks) {
+    std::vector<double> times, depths, goal_clearances, min_clearances;
+    int successes = 0;
+    for (int r = 0; r < settings.runs; ++r) {
+      stopIfAsked("compare, between runs");
+      const std::uint64_t seed = study.parameters.seed + static_cast<std::uint64_t>(r);
+      const Study s = withStack(study, stack, seed);
+      RunSettings run;
+      run.output_dir = settings.output_dir / stack.folder() / ("seed" + std::to_string(seed));
+      run.progress = progress;
+      run.progress_terminal = settings.progress_terminal;
+      run.force = settings.force;
+      run.progress_label = "run " + std::to_string(runs_done + 1) + "/" + std::to_string(all_runs) + " " + stack.label() +
+                           " seed " + std::to_string(seed) + ": ";
+      StackRun row;
+      row.stack = stack.label();
+      row.folder = (fs::path(stack.folder()) / ("seed" + std::to_string(seed))).generic_string();
+      row.seed = seed;
+      row.status = "error";
+      const auto start = std::chrono::steady_clock::now();
+      try {
+        runStudy(s, registry, run);
+        std::ifstream in(run.output_dir / "result.json");
+        const json result = json::parse(in);
+        row.status = result.value("status", "error");
+        row.reason = result.value("reason", "");
+        row.depth_mm = number(result, "insertion_depth");
+        row.goal_clearance_mm = number(result, "goal_clearance");
+        row.min_clearance_mm = number(result, "min_signed_distance");
+      } catch (const InputError&) {
+        throw;
+      } catch (const Interrupted& stop) {
+        stopWithFinished(stop, rows, all_runs, settings.output_dir);
+      } catch (const std::exception& e) {
+        row.reason = e.what();
+      }
+      row.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (log) *log << stack.label() << " seed " << seed << ": " << row.status << " in " << row.time_s << " s\n";
+      times.push_back(row.time_s);
+      if (row.status == "success") {
+        ++successes;
+        if (row.depth_mm) depths.push_back(*row.depth_mm);
+        if (row.goal_clearance_mm) goal_clearances.push_back(*row.goal_clearance_mm);
+        if (row.min_clearance_mm) min_clearances.push_back(*row.min_clearance_mm);
+      }
+      rows.push_back(row);
+      bar.update(++runs_done, all_runs, "(" + stack.label() + " seed " + std::to_string(seed) + ": " + row.status + ")");
+    }
+    table.push_back({{"stack", stack.label()},
+                     {"runs", settings.runs},
+                     {"successes", successes},
+                     {"success_rate", static_cast<double>(successes) / settings.runs},
+                     {"time_s", statsJson(times)},
+                     {"insertion_depth", statsJson(depths)},
+                     {"goal_clearance", statsJson(goal_clearances)},
+                     {"min_clearance", statsJson(min_clearances)}});
+  }
+
+  json runs = json::array();
+  std::ostringstream csv;
+  csv << "stack,seed,status,time_s,insertion_depth,goal_clearance,min_clearance,reason\n";
+  const auto opt = [](const std::optional<double>& v) { return v ? std::to_string(*v) : std::string(); };
+  std::vector<std::string> run_folders;
+  for (const StackRun& r : rows) {
+    std::error_code ec;
+    run_folders.push_back(r.folder);
+    runs.push_back({{"stack", r.stack},
+                    {"seed", r.seed},
+                    {"status", r.status},
+                    {"reason", r.reason},
+                    {"time_s", r.time_s},
+                    {"insertion_depth", r.depth_mm ? json(*r.depth_mm) : json(nullptr)},
+                    {"goal_clearance", r.goal_clearance_mm ? json(*r.goal_clearance_mm) : json(nullptr)},
+                    {"min_clearance", r.min_clearance_mm ? json(*r.min_clearance_mm) : json(nullptr)},
+                    {"result_dir", r.folder},
+                    {"report", fs::exists(settings.output_dir / r.folder / "report.html", ec) ? json(r.folder + "/report.html")
+                                                                                               : json(nullptr)}});
+    std::string reason = r.reason;
+    std::replace(reason.begin(), reason.end(), '"', '\'');
+    csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth_mm) << ','
+        << opt(r.goal_clearance_mm) << ',' << opt(r.min_clearance_mm) << ",\"" << reason << "\"\n";
+  }
+  BenchmarkExperiment experiment;
+  experiment.name = study.name;
+  experiment.start_time = started_at;
+  experiment.seed = study.parameters.seed;
+  experiment.runs_per_stack = settings.runs;
+  experiment.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  experiment.setup = "study " + study.name + " (" + study.file.string() + ")\nstacks";
+  for (const StackName& stack : stacks) experiment.setup += " " + stack.label();
+  std::ostringstream benchmark_log;
+  writeOmplBenchmarkLog(benchmark_log, experiment, labels, rows);
+
+  const json comparison = {{"study", study.name}, {"stacks", table}, {"runs", runs}};
+  stopIfAsked("compare, before its table");
+  finishCompareFolder(folder,
+                      {{"comparison.json", comparison.dump(2) + "\n"},
+                       {"comparison.csv", csv.str()},
+                       {"comparison.log", benchmark_log.str()},
+                       {"comparison.html", comparisonHtml(comparison)}},
+                      run_folders);
+
+  if (log) {
+    std::ostringstream out;
+    out << std::left << std::setw(24) << "stack" << std::setw(10) << "success" << std::setw(26) << "time s [min, max]"
+        << std::setw(26) << "depth mm" << std::setw(26) << "goal clearance mm" << "min clearance mm\n";
+    for (const json& t : table) {
+      out << std::setw(24) << t["stack"].get<std::string>() << std::setw(10)
+          << (std::to_string(t["successes"].get<int>()) + "/" + std::to_string(t["runs"].get<int>())) << std::setw(26)
+          << cell(t["time_s"], 3) << std::setw(26) << cell(t["insertion_depth"], 1) << std::setw(26)
+          << cell(t["goal_clearance"], 2) << cell(t["min_clearance"], 2) << "\n";
+    }
+    *log << out.str() << "table: " << (settings.output_dir / "comparison.json").string()
+         << ", comparison.csv, comparison.html; OMPL benchmark log: comparison.log\n";
+  }
+}
+
+}  // namespace narrowgap
