@@ -28,7 +28,7 @@ endif()
 # The planner as a static library, so that the tests reach its parts; the
 # plugin module is this plus the registration.
 add_library(grid_planner_core STATIC
-  src/grid_options.cpp
+  src/options.cpp
   src/grid_planner.cpp
   src/lattice_search.cpp
   src/segment_clearance.cpp)

@@ -10,14 +10,11 @@
 #include "narrowgap/collision_world.h"
 #include "segment_clearance.h"
 
-namespace grid_planner {
+namespace narrowgap::planner_grid {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using narrowgap::PathRequest;
-using narrowgap::PathResult;
-using narrowgap::PathStatus;
 
 // The refinement's node budget: kRefineFactor times the first search's, at
 // least kLeastRefineNodes, at most the refine_nodes option.
@@ -70,7 +67,7 @@ LatticePath shortcut(const LatticePath& path, double preferred_mm, double slack_
 GridPlanner::GridPlanner(const narrowgap::PlannerSetup& /*setup*/, const narrowgap::PluginOptions& options)
     : options_(parseOptions(options)) {}
 
-GridPlanner::GridPlanner(const GridPlannerOptions& options) : options_(options) {}
+GridPlanner::GridPlanner(const Options& options) : options_(options) {}
 
 narrowgap::PlannerCapabilities GridPlanner::capabilities() const {
   narrowgap::PlannerCapabilities caps;
@@ -167,4 +164,4 @@ PathResult GridPlanner::plan(const PathRequest& request, narrowgap::CollisionWor
   return finish(PathStatus::kSolved, how);
 }
 
-}  // namespace grid_planner
+}  // namespace narrowgap::planner_grid

@@ -17,25 +17,25 @@
 
 #include <memory>
 
-#include "grid_options.h"
+#include "options.h"
 #include "narrowgap/options.h"
 #include "narrowgap/path_planner.h"
 
-namespace grid_planner {
+namespace narrowgap::planner_grid {
 
 class GridPlanner final : public narrowgap::PathPlanner {
  public:
   GridPlanner(const narrowgap::PlannerSetup& setup, const narrowgap::PluginOptions& options);
-  explicit GridPlanner(const GridPlannerOptions& options);
+  explicit GridPlanner(const Options& options);
 
   narrowgap::PlannerCapabilities capabilities() const override;
   std::unique_ptr<narrowgap::PathPlanner> clone() const override;
   narrowgap::PathResult plan(const narrowgap::PathRequest& request, narrowgap::CollisionWorld& world) override;
 
-  const GridPlannerOptions& options() const { return options_; }
+  const Options& options() const { return options_; }
 
  private:
-  GridPlannerOptions options_;
+  Options options_;
 };
 
-}  // namespace grid_planner
+}  // namespace narrowgap::planner_grid

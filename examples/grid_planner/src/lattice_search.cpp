@@ -11,7 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
-namespace grid_planner {
+namespace narrowgap::planner_grid {
 
 namespace {
 
@@ -61,7 +61,7 @@ std::uint64_t pack(const Eigen::Vector3i& c) {
 
 class Search {
  public:
-  Search(const SearchInputs& in, const GridPlannerOptions& options, const ClearanceFn& clearance)
+  Search(const SearchInputs& in, const Options& options, const ClearanceFn& clearance)
       : in_(in), req_(*in.request), options_(options), clearance_(clearance) {}
 
   SearchResult run() {
@@ -235,7 +235,7 @@ class Search {
 
   const SearchInputs& in_;
   const narrowgap::PathRequest& req_;
-  const GridPlannerOptions& options_;
+  const Options& options_;
   const ClearanceFn& clearance_;
   std::array<int, 3> lo_{};
   std::array<int, 3> hi_{};
@@ -247,9 +247,9 @@ class Search {
 
 }  // namespace
 
-SearchResult searchLattice(const SearchInputs& inputs, const GridPlannerOptions& options,
+SearchResult searchLattice(const SearchInputs& inputs, const Options& options,
                            const ClearanceFn& clearance) {
   return Search(inputs, options, clearance).run();
 }
 
-}  // namespace grid_planner
+}  // namespace narrowgap::planner_grid

@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
-#include "grid_options.h"
+#include "options.h"
 #include "narrowgap/path_planner.h"
 #include "segment_clearance.h"
 
-namespace grid_planner {
+namespace narrowgap::planner_grid {
 
 struct LatticePath {
   std::vector<Eigen::Vector3d> points_W;  // start first, goal last
@@ -52,7 +52,7 @@ struct SearchInputs {
   std::chrono::steady_clock::time_point deadline;
 };
 
-SearchResult searchLattice(const SearchInputs& inputs, const GridPlannerOptions& options,
+SearchResult searchLattice(const SearchInputs& inputs, const Options& options,
                            const ClearanceFn& clearance);
 
-}  // namespace grid_planner
+}  // namespace narrowgap::planner_grid

@@ -4,7 +4,7 @@
 
 #ifndef GRID_PLANNER_API_MAJOR_BUMP
 NARROWGAP_REGISTER_PLANNER_PLUGIN("grid", "0.1.0", "A* over a clearance-adaptive 3D lattice, then shortcuts",
-                                  grid_planner::GridPlanner)
+                                  narrowgap::planner_grid::GridPlanner)
 #else
 // Built with -DGRID_PLANNER_API_MAJOR_BUMP=ON only to show that a host refuses
 // a plugin of another plugin API major version: the same descriptor as the
@@ -19,7 +19,7 @@ extern "C" NARROWGAP_EXPORT const narrowgap::PluginDescriptor* NARROWGAP_PLUGIN_
     d.summary = "grid planner claiming the next plugin API major version";
     d.create_planner = [](const narrowgap::PlannerSetup& setup,
                           const narrowgap::PluginOptions& options) -> std::unique_ptr<narrowgap::PathPlanner> {
-      return std::make_unique<grid_planner::GridPlanner>(setup, options);
+      return std::make_unique<narrowgap::planner_grid::GridPlanner>(setup, options);
     };
     return d;
   }();

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-namespace grid_planner {
+namespace narrowgap::planner_grid {
 
 namespace {
 
@@ -63,4 +63,4 @@ bool clearanceAtLeast(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, 
   return true;
 }
 
-}  // namespace grid_planner
+}  // namespace narrowgap::planner_grid

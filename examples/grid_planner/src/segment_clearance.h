@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <functional>
 
-namespace grid_planner {
+namespace narrowgap::planner_grid {
 
 // c(p): the sphere's signed clearance with its centre at p_W, mm.
 using ClearanceFn = std::function<double(const Eigen::Vector3d& p_W)>;
@@ -27,4 +27,4 @@ double leastClearance(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, 
 bool clearanceAtLeast(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, double c_a,
                       const Eigen::Vector3d& b_W, double c_b, double threshold_mm);
 
-}  // namespace grid_planner
+}  // namespace narrowgap::planner_grid

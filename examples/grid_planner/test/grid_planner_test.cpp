@@ -7,14 +7,14 @@
 #include <limits>
 #include <string>
 
-#include "grid_options.h"
+#include "options.h"
 #include "grid_planner.h"
 #include "narrowgap/conformance/obstacle_world.h"
 #include "segment_clearance.h"
 
 namespace {
 
-using grid_planner::GridPlanner;
+using narrowgap::planner_grid::GridPlanner;
 using narrowgap::OptionsError;
 using narrowgap::PathRequest;
 using narrowgap::PathStatus;
@@ -25,7 +25,7 @@ constexpr double kRadius = 5.0;
 
 std::string optionErrorKey(const PluginOptions& options) {
   try {
-    grid_planner::parseOptions(options);
+    narrowgap::planner_grid::parseOptions(options);
   } catch (const OptionsError& e) {
     return e.key();
   }
@@ -37,7 +37,7 @@ TEST(GridOptions, DefaultsAndValues) {
   options.set("step", "0.25");
   options.set("refine_nodes", "0");
   options.set("shortcut", "false");
-  const auto o = grid_planner::parseOptions(options);
+  const auto o = narrowgap::planner_grid::parseOptions(options);
   EXPECT_EQ(o.step_mm, 0.25);
   EXPECT_FALSE(o.shortcut);
   EXPECT_EQ(o.refine_nodes, 0);
@@ -74,13 +74,13 @@ double denseLeast(ObstacleWorld& world, const Eigen::Vector3d& a, const Eigen::V
 TEST(SegmentClearance, LeastClearanceIsATightLowerBound) {
   ObstacleWorld world;
   addCube(world);
-  const grid_planner::ClearanceFn c = [&world](const Eigen::Vector3d& p) { return world.sphereDistance(p, kRadius); };
+  const narrowgap::planner_grid::ClearanceFn c = [&world](const Eigen::Vector3d& p) { return world.sphereDistance(p, kRadius); };
   for (const double height : {27.0, 30.0, 45.0}) {
     SCOPED_TRACE("height " + std::to_string(height));
     const Eigen::Vector3d a(-100, 10, height);
     const Eigen::Vector3d b(100, -30, height);
     const double truth = denseLeast(world, a, b);
-    const double bound = grid_planner::leastClearance(c, a, c(a), b, c(b), 0.05);
+    const double bound = narrowgap::planner_grid::leastClearance(c, a, c(a), b, c(b), 0.05);
     EXPECT_LE(bound, truth + 1e-9);
     EXPECT_GE(bound, truth - 0.05 - 1e-9);
   }
@@ -89,13 +89,13 @@ TEST(SegmentClearance, LeastClearanceIsATightLowerBound) {
 TEST(SegmentClearance, ProvesOrRefutesAThreshold) {
   ObstacleWorld world;
   addCube(world);
-  const grid_planner::ClearanceFn c = [&world](const Eigen::Vector3d& p) { return world.sphereDistance(p, kRadius); };
+  const narrowgap::planner_grid::ClearanceFn c = [&world](const Eigen::Vector3d& p) { return world.sphereDistance(p, kRadius); };
   const Eigen::Vector3d a(-100, 0, 30);
   const Eigen::Vector3d b(100, 0, 30);  // passes 10 mm above the cube: clearance 5
-  EXPECT_TRUE(grid_planner::clearanceAtLeast(c, a, c(a), b, c(b), 4.9));
-  EXPECT_FALSE(grid_planner::clearanceAtLeast(c, a, c(a), b, c(b), 5.1));
+  EXPECT_TRUE(narrowgap::planner_grid::clearanceAtLeast(c, a, c(a), b, c(b), 4.9));
+  EXPECT_FALSE(narrowgap::planner_grid::clearanceAtLeast(c, a, c(a), b, c(b), 5.1));
   const Eigen::Vector3d through(100, 0, 0);
-  EXPECT_FALSE(grid_planner::clearanceAtLeast(c, a, c(a), through, c(through), 1e-9));
+  EXPECT_FALSE(narrowgap::planner_grid::clearanceAtLeast(c, a, c(a), through, c(through), 1e-9));
 }
 
 // A closed wall between start and goal: the search must stop at its limits.

@@ -4,9 +4,9 @@
 
 #include "narrowgap/options.h"
 
-namespace grid_planner {
+namespace narrowgap::planner_grid {
 
-struct GridPlannerOptions {
+struct Options {
   // The lattice unit: the finest step of the search, mm. The lattice is
   // anchored at the start point; near obstacles the search moves one unit at
   // a time, so the unit bounds how narrow a passage it can thread.
@@ -43,10 +43,16 @@ struct GridPlannerOptions {
   double shortcut_slack_mm = 0.5;
   // How far below the truth the reported least clearance may be, mm.
   double clearance_tolerance_mm = 0.05;
+
+  // Throws OptionsError naming the first field outside its range, or
+  // max_step below step. `given`, the options the fields were read from,
+  // supplies the text and place of the offending value for the message; empty
+  // for options built in code.
+  void validate(const PluginOptions& given = PluginOptions()) const;
 };
 
-// Reads every option; throws narrowgap::OptionsError naming the key for a bad
-// value, an unknown key, or max_step below step.
-GridPlannerOptions parseOptions(const narrowgap::PluginOptions& options);
+// Reads each key above once, validates, and rejects unknown keys (throws
+// OptionsError naming the key).
+Options parseOptions(const PluginOptions& options);
 
-}  // namespace grid_planner
+}  // namespace narrowgap::planner_grid
