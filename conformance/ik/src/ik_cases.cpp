@@ -61,6 +61,14 @@ IkProblem reachProblem(const ManikinModel& model, const KinematicsData& goal, Si
   return p;
 }
 
+KinematicsData kinematicsAt(const ManikinModel& model, const Eigen::VectorXd& q) {
+  KinematicsData data(model);
+  forwardKinematics(model, data, q);
+  updateFrames(model, data);
+  updateShapes(model, data);
+  return data;
+}
+
 bool withinLimits(const ManikinModel& model, const Eigen::VectorXd& q) {
   for (int j = 0; j < model.dof(); ++j) {
     if (!(q[j] >= model.links[j].lower && q[j] <= model.links[j].upper)) return false;
@@ -92,6 +100,22 @@ MeasuredTarget measureTarget(const ManikinModel& model, const Eigen::VectorXd& q
     m.orientation_rad = std::atan2(up.head<2>().norm(), up.z());
   }
   return m;
+}
+
+bool allTargetsMet(const ManikinModel& model, const Eigen::VectorXd& q, const IkProblem& problem) {
+  constexpr double kSlack = 1e-9;
+  for (const FrameTarget& t : problem.targets) {
+    const MeasuredTarget m = measureTarget(model, q, t);
+    if (!(m.position_mm <= problem.position_tolerance_mm + kSlack)) return false;
+    if (!(m.orientation_rad <= problem.orientation_tolerance_rad + kSlack)) return false;
+  }
+  return true;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
 }
 
 }  // namespace narrowgap::conformance

@@ -37,28 +37,11 @@ namespace {
 
 constexpr double kSlack = 1e-9;  // rounding between the backend's and the suite's own FK
 
-KinematicsData kinematicsAt(const ManikinModel& model, const Eigen::VectorXd& q) {
-  KinematicsData data(model);
-  forwardKinematics(model, data, q);
-  updateFrames(model, data);
-  updateShapes(model, data);
-  return data;
-}
-
 // Applies the backend's tolerances to a problem.
 void useTolerances(IkProblem& p, const IkTolerances& t) {
   p.position_tolerance_mm = t.position_mm;
   p.orientation_tolerance_rad = t.orientation_rad;
   p.max_iterations = t.problem_max_iterations;
-}
-
-bool meets(const ManikinModel& model, const Eigen::VectorXd& q, const IkProblem& p) {
-  for (const FrameTarget& t : p.targets) {
-    const MeasuredTarget m = measureTarget(model, q, t);
-    if (!(m.position_mm <= p.position_tolerance_mm + kSlack)) return false;
-    if (!(m.orientation_rad <= p.orientation_tolerance_rad + kSlack)) return false;
-  }
-  return true;
 }
 
 // The end effector of the right hand moved by offset_W from where it is at q,
@@ -70,11 +53,6 @@ IkProblem reachFrom(const ManikinModel& model, const Eigen::VectorXd& q, const E
   p.targets[0].p_W += offset_W;
   useTolerances(p, tol);
   return p;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
 }  // namespace
@@ -101,7 +79,7 @@ class IkRandomTargets {
       EXPECT_TRUE(withinLimits(model, q)) << "case " << i;
       EXPECT_TRUE(othersUnchanged(q_in, q, free)) << "case " << i;
       ASSERT_EQ(r.targets_met.size(), p.targets.size()) << "case " << i;
-      const bool ok = meets(model, q, p);
+      const bool ok = allTargetsMet(model, q, p);
       if (r.converged()) {
         EXPECT_TRUE(ok) << "case " << i << ": converged but a target is missed";
       }
@@ -199,7 +177,7 @@ void runTrace(const ManikinModel& model, IkSolver& solver, const Eigen::VectorXd
     const Eigen::VectorXd q_in = q;
     const IkResult r = solver.solve(p, q);
     ASSERT_TRUE(r.converged()) << "step " << k << ": " << ikStatusName(r.status) << " " << r.message;
-    EXPECT_TRUE(meets(model, q, p)) << "step " << k;
+    EXPECT_TRUE(allTargetsMet(model, q, p)) << "step " << k;
     EXPECT_LE(r.iterations, tol.max_trace_iterations) << "step " << k;
     EXPECT_TRUE(withinLimits(model, q));
     EXPECT_TRUE(othersUnchanged(q_in, q, free));
@@ -318,7 +296,7 @@ TEST_P(IkConformance, ObstaclePotentialKeepsTheArmFarther) {
   Eigen::VectorXd q_on = home_;
   const IkResult r = solver->solve(p, q_on);
   EXPECT_TRUE(r.converged()) << r.message;
-  EXPECT_TRUE(meets(*model_, q_on, p));
+  EXPECT_TRUE(allTargetsMet(*model_, q_on, p));
   const double d_on = nearest(q_on);
   RecordProperty("distance_off_mm", std::to_string(d_off));
   RecordProperty("distance_on_mm", std::to_string(d_on));

@@ -35,6 +35,9 @@ Eigen::VectorXd perturbed(const ManikinModel& model, const Eigen::VectorXd& q, c
 IkProblem reachProblem(const ManikinModel& model, const KinematicsData& goal, Side side,
                        FrameTarget::Orientation orientation, const std::vector<int>& free);
 
+// Forward kinematics, frames and shapes of `model` at q.
+KinematicsData kinematicsAt(const ManikinModel& model, const Eigen::VectorXd& q);
+
 // True when every joint lies within its limits (exactly: no tolerance).
 bool withinLimits(const ManikinModel& model, const Eigen::VectorXd& q);
 
@@ -48,5 +51,13 @@ struct MeasuredTarget {
   double orientation_rad = 0.0;
 };
 MeasuredTarget measureTarget(const ManikinModel& model, const Eigen::VectorXd& q, const FrameTarget& target);
+
+// True when q meets every target of `problem` within its tolerances, measured
+// by measureTarget, with 1e-9 of slack for the rounding between the backend's
+// and this forward kinematics.
+bool allTargetsMet(const ManikinModel& model, const Eigen::VectorXd& q, const IkProblem& problem);
+
+// The middle value (the upper one of an even count), 0 when empty.
+double median(std::vector<double> values);
 
 }  // namespace narrowgap::conformance
