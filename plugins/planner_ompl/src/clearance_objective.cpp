@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace ob = ompl::base;
 
 namespace {
@@ -106,4 +106,4 @@ ob::InformedSamplerPtr ClearanceDeficitObjective::allocInformedStateSampler(cons
   return std::make_shared<SpheroidRejectionSampler>(probDefn, maxNumberCalls, next_seed_(), bias_);
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -13,7 +13,7 @@
 
 #include "sphere_sampler.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 class ClearanceDeficitObjective : public ompl::base::OptimizationObjective {
  public:
@@ -43,4 +43,4 @@ class ClearanceDeficitObjective : public ompl::base::OptimizationObjective {
   SamplingBias bias_;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

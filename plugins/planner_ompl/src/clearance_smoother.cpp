@@ -4,7 +4,7 @@
 #include <cmath>
 #include <functional>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace {
 
 constexpr double kGradientStepMm = 0.25;    // finite-difference step of the clearance gradient
@@ -214,4 +214,4 @@ Polyline reduceKeepingClearance(SphereProbe& probe, const Polyline& path, const 
   return out;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -9,7 +9,7 @@
 #include "path_check.h"
 #include "sphere_probe.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 struct SmoothingSettings {
   double preferred_clearance_mm = 15.0;
@@ -39,4 +39,4 @@ Polyline retractToFree(SphereProbe& probe, const Polyline& path, double spacing_
 Polyline reduceKeepingClearance(SphereProbe& probe, const Polyline& path, const SmoothingSettings& settings,
                                 const Deadline& deadline);
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

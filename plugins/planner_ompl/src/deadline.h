@@ -3,7 +3,7 @@
 
 #include <chrono>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 class Deadline {
  public:
@@ -20,4 +20,4 @@ class Deadline {
   Clock::time_point end_;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -4,7 +4,7 @@
 
 #include <mutex>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace {
 
 thread_local std::vector<std::string>* t_sink = nullptr;
@@ -48,4 +48,4 @@ std::string MessageCapture::summary(std::size_t max_chars) const {
   return out;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

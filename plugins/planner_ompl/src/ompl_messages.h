@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 class MessageCapture {
  public:
@@ -25,4 +25,4 @@ class MessageCapture {
   std::vector<std::string>* previous_;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -12,7 +12,7 @@
 #include "path_check.h"
 #include "sphere_probe.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace {
 
 constexpr double kRetractSpacingMm = 2.0;  // waypoint spacing of a retracted path
@@ -148,12 +148,258 @@ SearchAttempts searchFeasible(SphereProbe& probe, CollisionWorld& world, const E
   return out;
 }
 
+// What makes the request unplannable, empty when nothing: the sphere, the
+// bounds, the preferred clearance, the time limit and the reach ball must be
+// ones the search can work with.
+std::string requestProblem(const PathRequest& request, double time_limit) {
+  const double radius = request.sphere_radius_mm;
+  if (!std::isfinite(radius) || radius <= 0.0) return "sphere_radius_mm must be positive, got " + mm(radius);
+  const Aabb& bounds = request.bounds;
+  if (!finite(bounds.min_mm) || !finite(bounds.max_mm) || !(bounds.min_mm.array() < bounds.max_mm.array()).all()) {
+    return "bounds must be finite with min < max on every axis, got " + point(bounds.min_mm) + " .. " +
+           point(bounds.max_mm);
+  }
+  const double preferred = request.preferred_clearance_mm;
+  if (!std::isfinite(preferred) || preferred < 0.0) return "preferred_clearance_mm must be >= 0, got " + mm(preferred);
+  if (!std::isfinite(time_limit) || time_limit <= 0.0) {
+    return "time limit must be positive, got " + mm(time_limit) + " s";
+  }
+  const double reach = request.reach_radius_mm;
+  if (!finite(request.reach_center_W) || std::isnan(reach) || reach <= 0.0) {
+    return "the reach ball must have a finite centre and a positive radius, got " + point(request.reach_center_W) +
+           ", " + mm(reach) + " mm";
+  }
+  return {};
+}
+
+// The box, cut down to the reach ball's own box: the OMPL space samples no
+// more than it must.
+Region searchRegion(const PathRequest& request) {
+  const double reach = request.reach_radius_mm;
+  Region region;
+  region.box = request.bounds;
+  region.reach_center_W = request.reach_center_W;
+  region.reach_radius_mm = reach;
+  if (std::isfinite(reach)) {
+    const Eigen::Vector3d extent = Eigen::Vector3d::Constant(reach);
+    region.box.min_mm = request.bounds.min_mm.cwiseMax(request.reach_center_W - extent);
+    region.box.max_mm = request.bounds.max_mm.cwiseMin(request.reach_center_W + extent);
+  }
+  return region;
+}
+
+// Why the end point `p` (the "start" or the "goal") cannot be planned from,
+// empty when it can: it must lie inside the region and touch nothing.
+std::string endPointProblem(const Eigen::Vector3d& p, const char* what, const PathRequest& request,
+                            const Region& region, CollisionWorld& world, const PlannerSetup& setup) {
+  const Aabb& bounds = request.bounds;
+  const double radius = request.sphere_radius_mm;
+  if (!finite(p)) return std::string(what) + " is not finite";
+  if (!bounds.contains(p)) {
+    return std::string(what) + " " + point(p) + " lies outside the bounds " + point(bounds.min_mm) + " .. " +
+           point(bounds.max_mm);
+  }
+  if (!region.contains(p)) {
+    return std::string(what) + " " + point(p) + " lies " + mm(region.beyondReachMm(p)) +
+           " mm beyond the hand's reach (a ball of radius " + mm(request.reach_radius_mm) + " mm around " +
+           point(request.reach_center_W) + ")";
+  }
+  int obstacle = -1;
+  const double d = world.sphereDistance(p, radius, &obstacle);
+  if (d > 0.0) return {};
+  std::string name = "#" + std::to_string(obstacle);
+  if (setup.scene && obstacle >= 0 && obstacle < static_cast<int>(setup.scene->obstacles.size())) {
+    name = "'" + setup.scene->obstacles[obstacle].name + "'";
+  }
+  return "the sphere (radius " + mm(radius) + " mm) at the " + what + " " + point(p) + " touches obstacle " + name +
+         " (signed distance " + mm(d) + " mm)";
+}
+
+// The solved result for `path` once the dense re-check passes it; a failure
+// naming the first colliding segment otherwise.
+PathResult checkedResult(SphereProbe& probe, const Polyline& path, double resolution, const std::string& note) {
+  const PathReport report = checkPath(probe, path, resolution);
+  if (!report.free) {
+    return failure(PathStatus::kFailed,
+                   "the final path failed the dense re-check at segment " + std::to_string(report.bad_segment));
+  }
+  PathResult r;
+  r.status = PathStatus::kSolved;
+  r.waypoints_W = path;
+  r.length_mm = pathLength(path);
+  r.min_clearance_mm = report.min_clearance_mm;
+  r.message = note;
+  return r;
+}
+
+// The settings shared by the route searches and the optimizing planner.
+SearchSettings routeSearchSettings(const PathRequest& request, const Options& options,
+                                   SphereProbe& probe) {
+  SearchSettings search;
+  search.algorithm = "RRTConnect";
+  search.range_mm = options.range_mm;
+  search.check_resolution_mm = options.check_resolution_mm;
+  search.medial_fraction = options.medial_fraction;
+  search.preferred_clearance_mm = request.preferred_clearance_mm;
+  search.clearance_weight = options.clearance_weight;
+  search.seed = request.seed;
+  search.line_fraction = options.line_fraction;
+  if (search.line_fraction > 0.0) {
+    search.line = std::make_shared<PathHint>(Polyline{request.start_W, request.goal_W}, probe);
+  }
+  return search;
+}
+
+// A feasible route with what was done to find it; `no_path` says why there is
+// none (then `path` is empty).
+struct Route {
+  Polyline path;
+  std::string note;
+  bool stopped_by_time = false;
+  std::string no_path;
+};
+
+// Why the first route's attempts found nothing, with the narrowest passage a
+// shrunk sphere went through.
+std::string noRouteMessage(const SearchAttempts& attempts, const PathRequest& request, double time_limit) {
+  const double radius = request.sphere_radius_mm;
+  const double reach = request.reach_radius_mm;
+  std::string why = "no route for the sphere S (diameter " + mm(2.0 * radius) + " mm) from p_I to p_G";
+  if (std::isfinite(reach)) why += " within the hand's reach (" + mm(reach) + " mm)";
+  if (attempts.narrowest_passage_mm > 0.0) {
+    why += "; the narrowest passage on the best route found is about " + mm(attempts.narrowest_passage_mm) +
+           " mm wide, the sphere needs " + mm(2.0 * radius) + " mm";
+  }
+  why += " (" + attempts.summary +
+         (attempts.stopped_by_time ? ", stopped by the time limit of " + mm(time_limit) + " s" : "") + ")";
+  return why;
+}
+
+// A found route shortened by OMPL's simplifier, then pulled taut, each step
+// kept only when the path stays free.
+Polyline shortenedRoute(SphereProbe& probe, const Polyline& found, const SearchSettings& search, int simplify_rounds,
+                        const Deadline& deadline) {
+  const double resolution = search.check_resolution_mm;
+  Polyline path = simplifyWithOmpl(probe, found, search, simplify_rounds, false, deadline);
+  if (!checkPath(probe, path, resolution).free) path = found;
+  const Polyline taut = pullTaut(probe, path, kTautSpacingMm, resolution, kTautPasses);
+  if (checkPath(probe, taut, resolution).free) path = taut;
+  return path;
+}
+
+// The route: the straight segment when it is free; else the shortest of
+// several RRTConnect routes, each shortened by OMPL's simplifier. One
+// RRTConnect route is whichever way round the obstacles its trees happened
+// to meet (over a panel rather than through its slot); the shortest of
+// several independent ones is the route a hand would take.
+Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest& request,
+                    const Options& options, SearchSettings search, const Deadline& deadline,
+                    double time_limit) {
+  const Eigen::Vector3d& start = request.start_W;
+  const Eigen::Vector3d& goal = request.goal_W;
+  Route out;
+  if (segmentKeepsClearance(probe, start, goal, 0.0, search.check_resolution_mm)) {
+    out.path = {start, goal};
+    out.note = "straight segment";
+    return out;
+  }
+  const double direct = (goal - start).norm();
+  double best_length = std::numeric_limits<double>::infinity();
+  double longest = 0.0;
+  int found = 0;
+  int tried = 0;
+  std::string first_summary;
+  for (int route = 0; route < options.routes; ++route) {
+    ++tried;
+    // The first route may take every round (a narrow passage may need the
+    // largest budgets); the others, route_rounds.
+    const SearchAttempts attempts =
+        searchFeasible(probe, world, start, goal, search, route == 0 ? options.max_rounds : options.route_rounds,
+                       static_cast<std::uint64_t>(route) * kAttemptsPerRoute + 1, deadline);
+    out.stopped_by_time = out.stopped_by_time || attempts.stopped_by_time;
+    if (attempts.path.empty()) {
+      if (route > 0) continue;
+      out.no_path = noRouteMessage(attempts, request, time_limit);
+      return out;
+    }
+    if (route == 0) first_summary = attempts.summary;
+    search.attempt = kSimplifierAttempt + static_cast<std::uint64_t>(route) * kAttemptsPerRoute;
+    Polyline path = shortenedRoute(probe, attempts.path, search, options.simplify_rounds, deadline);
+    const double length = pathLength(path);
+    ++found;
+    longest = std::max(longest, length);
+    if (length < best_length) {
+      best_length = length;
+      out.path = std::move(path);
+    }
+    if (best_length <= kGoodEnoughRatio * direct || deadline.passed()) break;
+  }
+  out.note = first_summary + "; shortest of " + std::to_string(found) + " route(s) in " + std::to_string(tried) +
+             " searches: " + mm(best_length) + " mm (longest " + mm(longest) + " mm, straight distance " +
+             mm(direct) + " mm)";
+  return out;
+}
+
+// An optimizing planner then searches for a better path at the true radius,
+// drawing a share of its samples around the feasible one: alone, RRT*, BIT*
+// and PRM* rarely find a narrow passage within seconds. Its path replaces the
+// route's unless it lengthens it by more than max_stretch.
+void optimizeRoute(SphereProbe& probe, const PathRequest& request, const Options& options,
+                   const SearchSettings& search, const Deadline& deadline, Route& route) {
+  const double resolution = search.check_resolution_mm;
+  SearchSettings optimize = search;
+  optimize.algorithm = options.algorithm;
+  optimize.first_solution_iterations = kOptimizerFirstSolutionIterations;
+  optimize.improvement_iterations = options.max_iterations > 0 ? static_cast<std::uint64_t>(options.max_iterations)
+                                                               : defaultImprovementIterations(options.algorithm);
+  optimize.hint = std::make_shared<PathHint>(route.path, probe);
+  optimize.hint_fraction = kHintFraction;
+  optimize.attempt = kOptimizerAttempt;
+  const SearchOutcome outcome = searchWithOmpl(probe, request.start_W, request.goal_W, optimize, deadline);
+  const double longest = (1.0 + options.max_stretch) * pathLength(route.path);
+  if (outcome.solved && pathLength(outcome.path) > longest) {
+    route.note += "; " + options.algorithm + "'s path left out (it lengthened the route by more than " +
+                  mm(100.0 * options.max_stretch) + " %)";
+  } else if (outcome.solved && checkPath(probe, outcome.path, resolution).free) {
+    // Shortcuts judged by the objective keep what the optimizer gained.
+    const Polyline simplified = simplifyWithOmpl(probe, outcome.path, optimize, options.simplify_rounds, true, deadline);
+    route.path = checkPath(probe, simplified, resolution).free ? simplified : outcome.path;
+    route.note += "; " + options.algorithm + " optimised it (" + std::to_string(outcome.iterations) + " iterations)";
+  } else {
+    route.note += "; " + options.algorithm + " found no path of its own (" + std::to_string(outcome.iterations) +
+                  " iterations)";
+  }
+  route.stopped_by_time = route.stopped_by_time || outcome.stopped_by_time;
+}
+
+// Clearance, traded against length: the smoothing may lengthen the route
+// by max_stretch at most, so that it does not become a detour of its own.
+// Returns the route unchanged (and says so in its note) otherwise.
+Polyline smoothedRoute(SphereProbe& probe, const Options& options, double preferred,
+                       const Deadline& deadline, Route& route) {
+  const double resolution = options.check_resolution_mm;
+  SmoothingSettings smoothing;
+  smoothing.preferred_clearance_mm = preferred;
+  smoothing.spacing_mm = options.smooth_spacing_mm;
+  smoothing.iterations = options.smooth_iterations;
+  smoothing.check_spacing_mm = resolution;
+  const Polyline smoothed = smoothForClearance(probe, route.path, smoothing, deadline);
+  const Polyline reduced = reduceKeepingClearance(probe, smoothed, smoothing, deadline);
+  const double longest = (1.0 + options.max_stretch) * pathLength(route.path);
+  for (const Polyline* candidate : {&reduced, &smoothed}) {
+    if (pathLength(*candidate) <= longest && checkPath(probe, *candidate, resolution).free) return *candidate;
+  }
+  route.note += "; clearance smoothing left out (it lengthened the route by more than " +
+                mm(100.0 * options.max_stretch) + " %)";
+  return route.path;
+}
+
 }  // namespace
 
 OmplPlanner::OmplPlanner(const PlannerSetup& setup, const PluginOptions& options)
     : OmplPlanner(setup, parseOptions(options)) {}
 
-OmplPlanner::OmplPlanner(const PlannerSetup& setup, const OmplPlannerOptions& options)
+OmplPlanner::OmplPlanner(const PlannerSetup& setup, const Options& options)
     : setup_(setup), options_(options) {}
 
 PlannerCapabilities OmplPlanner::capabilities() const {
@@ -183,215 +429,40 @@ PathResult OmplPlanner::plan(const PathRequest& request, CollisionWorld& world) 
 }
 
 PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& world) {
-  const double radius = request.sphere_radius_mm;
-  if (!std::isfinite(radius) || radius <= 0.0) {
-    return failure(PathStatus::kFailed, "sphere_radius_mm must be positive, got " + mm(radius));
-  }
-  const Aabb& bounds = request.bounds;
-  if (!finite(bounds.min_mm) || !finite(bounds.max_mm) || !(bounds.min_mm.array() < bounds.max_mm.array()).all()) {
-    return failure(PathStatus::kFailed, "bounds must be finite with min < max on every axis, got " +
-                                            point(bounds.min_mm) + " .. " + point(bounds.max_mm));
-  }
-  const double preferred = request.preferred_clearance_mm;
-  if (!std::isfinite(preferred) || preferred < 0.0) {
-    return failure(PathStatus::kFailed, "preferred_clearance_mm must be >= 0, got " + mm(preferred));
-  }
   const double time_limit = options_.time_limit_s > 0.0 ? options_.time_limit_s : request.time_limit_s;
-  if (!std::isfinite(time_limit) || time_limit <= 0.0) {
-    return failure(PathStatus::kFailed, "time limit must be positive, got " + mm(time_limit) + " s");
-  }
-  const double reach = request.reach_radius_mm;
-  if (!finite(request.reach_center_W) || std::isnan(reach) || reach <= 0.0) {
-    return failure(PathStatus::kFailed, "the reach ball must have a finite centre and a positive radius, got " +
-                                            point(request.reach_center_W) + ", " + mm(reach) + " mm");
-  }
+  if (auto why = requestProblem(request, time_limit); !why.empty()) return failure(PathStatus::kFailed, why);
   const Deadline deadline(time_limit);
+  const double radius = request.sphere_radius_mm;
   const double resolution = options_.check_resolution_mm;
-  // The box, cut down to the reach ball's own box: the OMPL space samples no
-  // more than it must.
-  Region region;
-  region.box = bounds;
-  region.reach_center_W = request.reach_center_W;
-  region.reach_radius_mm = reach;
-  if (std::isfinite(reach)) {
-    const Eigen::Vector3d extent = Eigen::Vector3d::Constant(reach);
-    region.box.min_mm = bounds.min_mm.cwiseMax(request.reach_center_W - extent);
-    region.box.max_mm = bounds.max_mm.cwiseMin(request.reach_center_W + extent);
-  }
+  const double preferred = request.preferred_clearance_mm;
+  const Region region = searchRegion(request);
   SphereProbe probe(world, radius, checkMargin(radius, resolution), region);
-
-  // The end points: inside the region and not touching anything.
-  const auto endPointProblem = [&](const Eigen::Vector3d& p, const char* what) -> std::string {
-    if (!finite(p)) return std::string(what) + " is not finite";
-    if (!bounds.contains(p)) {
-      return std::string(what) + " " + point(p) + " lies outside the bounds " + point(bounds.min_mm) + " .. " +
-             point(bounds.max_mm);
-    }
-    if (!region.contains(p)) {
-      return std::string(what) + " " + point(p) + " lies " + mm(region.beyondReachMm(p)) +
-             " mm beyond the hand's reach (a ball of radius " + mm(reach) + " mm around " +
-             point(request.reach_center_W) + ")";
-    }
-    int obstacle = -1;
-    const double d = world.sphereDistance(p, radius, &obstacle);
-    if (d > 0.0) return {};
-    std::string name = "#" + std::to_string(obstacle);
-    if (setup_.scene && obstacle >= 0 && obstacle < static_cast<int>(setup_.scene->obstacles.size())) {
-      name = "'" + setup_.scene->obstacles[obstacle].name + "'";
-    }
-    return "the sphere (radius " + mm(radius) + " mm) at the " + what + " " + point(p) + " touches obstacle " + name +
-           " (signed distance " + mm(d) + " mm)";
-  };
-  if (auto why = endPointProblem(request.start_W, "start"); !why.empty()) {
+  if (auto why = endPointProblem(request.start_W, "start", request, region, world, setup_); !why.empty()) {
     return failure(PathStatus::kInvalidStart, why);
   }
-  if (auto why = endPointProblem(request.goal_W, "goal"); !why.empty()) return failure(PathStatus::kInvalidGoal, why);
-
+  if (auto why = endPointProblem(request.goal_W, "goal", request, region, world, setup_); !why.empty()) {
+    return failure(PathStatus::kInvalidGoal, why);
+  }
   const Eigen::Vector3d& start = request.start_W;
   const Eigen::Vector3d& goal = request.goal_W;
-  std::string note;
-  const auto finish = [&](const Polyline& path) {
-    const PathReport report = checkPath(probe, path, resolution);
-    if (!report.free) {
-      return failure(PathStatus::kFailed,
-                     "the final path failed the dense re-check at segment " + std::to_string(report.bad_segment));
-    }
-    PathResult r;
-    r.status = PathStatus::kSolved;
-    r.waypoints_W = path;
-    r.length_mm = pathLength(path);
-    r.min_clearance_mm = report.min_clearance_mm;
-    r.message = note;
-    return r;
-  };
-
   if ((goal - start).norm() < 1e-9 || segmentKeepsClearance(probe, start, goal, preferred, resolution)) {
-    return finish({start, goal});
+    return checkedResult(probe, {start, goal}, resolution, "");
   }
 
-  // The route: the straight segment when it is free; else the shortest of
-  // several RRTConnect routes, each shortened by OMPL's simplifier. One
-  // RRTConnect route is whichever way round the obstacles its trees happened
-  // to meet (over a panel rather than through its slot); the shortest of
-  // several independent ones is the route a hand would take.
-  const bool optimizing = isOptimizingAlgorithm(options_.algorithm);
-  SearchSettings search;
-  search.algorithm = "RRTConnect";
-  search.range_mm = options_.range_mm;
-  search.check_resolution_mm = resolution;
-  search.medial_fraction = options_.medial_fraction;
-  search.preferred_clearance_mm = preferred;
-  search.clearance_weight = options_.clearance_weight;
-  search.seed = request.seed;
-  Polyline feasible;
-  bool stopped_by_time = false;
-  search.line_fraction = options_.line_fraction;
-  if (search.line_fraction > 0.0) search.line = std::make_shared<PathHint>(Polyline{start, goal}, probe);
-  if (segmentKeepsClearance(probe, start, goal, 0.0, resolution)) {
-    feasible = {start, goal};
-    note = "straight segment";
-  } else {
-    const double direct = (goal - start).norm();
-    double best_length = std::numeric_limits<double>::infinity();
-    double longest = 0.0;
-    int found = 0;
-    int tried = 0;
-    std::string first_summary;
-    for (int route = 0; route < options_.routes; ++route) {
-      ++tried;
-      // The first route may take every round (a narrow passage may need the
-      // largest budgets); the others, route_rounds.
-      const SearchAttempts attempts =
-          searchFeasible(probe, world, start, goal, search, route == 0 ? options_.max_rounds : options_.route_rounds,
-                         static_cast<std::uint64_t>(route) * kAttemptsPerRoute + 1, deadline);
-      stopped_by_time = stopped_by_time || attempts.stopped_by_time;
-      if (attempts.path.empty()) {
-        if (route > 0) continue;
-        std::string why = "no route for the sphere S (diameter " + mm(2.0 * radius) + " mm) from p_I to p_G";
-        if (std::isfinite(reach)) why += " within the hand's reach (" + mm(reach) + " mm)";
-        if (attempts.narrowest_passage_mm > 0.0) {
-          why += "; the narrowest passage on the best route found is about " + mm(attempts.narrowest_passage_mm) +
-                 " mm wide, the sphere needs " + mm(2.0 * radius) + " mm";
-        }
-        why += " (" + attempts.summary +
-               (attempts.stopped_by_time ? ", stopped by the time limit of " + mm(time_limit) + " s" : "") + ")";
-        return failure(PathStatus::kNoPath, why);
-      }
-      if (route == 0) first_summary = attempts.summary;
-      search.attempt = kSimplifierAttempt + static_cast<std::uint64_t>(route) * kAttemptsPerRoute;
-      Polyline path = simplifyWithOmpl(probe, attempts.path, search, options_.simplify_rounds, false, deadline);
-      if (!checkPath(probe, path, resolution).free) path = attempts.path;
-      const Polyline taut = pullTaut(probe, path, kTautSpacingMm, resolution, kTautPasses);
-      if (checkPath(probe, taut, resolution).free) path = taut;
-      const double length = pathLength(path);
-      ++found;
-      longest = std::max(longest, length);
-      if (length < best_length) {
-        best_length = length;
-        feasible = std::move(path);
-      }
-      if (best_length <= kGoodEnoughRatio * direct || deadline.passed()) break;
-    }
-    note = first_summary + "; shortest of " + std::to_string(found) + " route(s) in " + std::to_string(tried) +
-           " searches: " + mm(best_length) + " mm (longest " + mm(longest) + " mm, straight distance " + mm(direct) +
-           " mm)";
+  const SearchSettings search = routeSearchSettings(request, options_, probe);
+  Route route = feasibleRoute(probe, world, request, options_, search, deadline, time_limit);
+  if (!route.no_path.empty()) return failure(PathStatus::kNoPath, route.no_path);
+  if (isOptimizingAlgorithm(options_.algorithm) && !deadline.passed()) {
+    optimizeRoute(probe, request, options_, search, deadline, route);
   }
-
-  // An optimizing planner then searches for a better path at the true radius,
-  // drawing a share of its samples around the feasible one: alone, RRT*, BIT*
-  // and PRM* rarely find a narrow passage within seconds.
-  if (optimizing && !deadline.passed()) {
-    SearchSettings optimize = search;
-    optimize.algorithm = options_.algorithm;
-    optimize.first_solution_iterations = kOptimizerFirstSolutionIterations;
-    optimize.improvement_iterations = options_.max_iterations > 0 ? static_cast<std::uint64_t>(options_.max_iterations)
-                                                                  : defaultImprovementIterations(options_.algorithm);
-    optimize.hint = std::make_shared<PathHint>(feasible, probe);
-    optimize.hint_fraction = kHintFraction;
-    optimize.attempt = kOptimizerAttempt;
-    const SearchOutcome outcome = searchWithOmpl(probe, start, goal, optimize, deadline);
-    const double longest = (1.0 + options_.max_stretch) * pathLength(feasible);
-    if (outcome.solved && pathLength(outcome.path) > longest) {
-      note += "; " + options_.algorithm + "'s path left out (it lengthened the route by more than " +
-              mm(100.0 * options_.max_stretch) + " %)";
-    } else if (outcome.solved && checkPath(probe, outcome.path, resolution).free) {
-      // Shortcuts judged by the objective keep what the optimizer gained.
-      const Polyline simplified =
-          simplifyWithOmpl(probe, outcome.path, optimize, options_.simplify_rounds, true, deadline);
-      feasible = checkPath(probe, simplified, resolution).free ? simplified : outcome.path;
-      note += "; " + options_.algorithm + " optimised it (" + std::to_string(outcome.iterations) + " iterations)";
-    } else {
-      note += "; " + options_.algorithm + " found no path of its own (" + std::to_string(outcome.iterations) +
-              " iterations)";
-    }
-    stopped_by_time = stopped_by_time || outcome.stopped_by_time;
-  }
-
-  // Clearance, traded against length: the smoothing may lengthen the route
-  // by max_stretch at most, so that it does not become a detour of its own.
-  Polyline best = feasible;
+  Polyline best = route.path;
   if (options_.smooth_iterations > 0 && preferred > 0.0 && !deadline.passed()) {
-    SmoothingSettings smoothing;
-    smoothing.preferred_clearance_mm = preferred;
-    smoothing.spacing_mm = options_.smooth_spacing_mm;
-    smoothing.iterations = options_.smooth_iterations;
-    smoothing.check_spacing_mm = resolution;
-    const Polyline smoothed = smoothForClearance(probe, feasible, smoothing, deadline);
-    const Polyline reduced = reduceKeepingClearance(probe, smoothed, smoothing, deadline);
-    const double longest = (1.0 + options_.max_stretch) * pathLength(feasible);
-    for (const Polyline* candidate : {&reduced, &smoothed}) {
-      if (pathLength(*candidate) <= longest && checkPath(probe, *candidate, resolution).free) {
-        best = *candidate;
-        break;
-      }
-    }
-    if (best == feasible) note += "; clearance smoothing left out (it lengthened the route by more than " +
-                                  mm(100.0 * options_.max_stretch) + " %)";
+    best = smoothedRoute(probe, options_, preferred, deadline, route);
   }
-  if (stopped_by_time || deadline.passed()) {
-    note += "; stopped by the time limit (" + mm(time_limit) + " s): another run may differ";
+  if (route.stopped_by_time || deadline.passed()) {
+    route.note += "; stopped by the time limit (" + mm(time_limit) + " s): another run may differ";
   }
-  return finish(best);
+  return checkedResult(probe, best, resolution, route.note);
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -14,24 +14,24 @@
 #include "narrowgap/path_planner.h"
 #include "options.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 class OmplPlanner final : public PathPlanner {
  public:
   OmplPlanner(const PlannerSetup& setup, const PluginOptions& options);
-  OmplPlanner(const PlannerSetup& setup, const OmplPlannerOptions& options);
+  OmplPlanner(const PlannerSetup& setup, const Options& options);
 
   PlannerCapabilities capabilities() const override;
   std::unique_ptr<PathPlanner> clone() const override;
   PathResult plan(const PathRequest& request, CollisionWorld& world) override;
 
-  const OmplPlannerOptions& options() const { return options_; }
+  const Options& options() const { return options_; }
 
  private:
   PathResult planChecked(const PathRequest& request, CollisionWorld& world);
 
   PlannerSetup setup_;
-  OmplPlannerOptions options_;
+  Options options_;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -16,7 +16,7 @@
 #include "seeding.h"
 #include "sphere_motion_validator.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -198,4 +198,4 @@ Polyline simplifyWithOmpl(SphereProbe& probe, const Polyline& path, const Search
   return out;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -13,7 +13,7 @@
 #include "sphere_probe.h"
 #include "sphere_sampler.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 struct SearchSettings {
   std::string algorithm = "RRTConnect";
@@ -55,4 +55,4 @@ SearchOutcome searchWithOmpl(SphereProbe& probe, const Eigen::Vector3d& start_W,
 Polyline simplifyWithOmpl(SphereProbe& probe, const Polyline& path, const SearchSettings& settings, int rounds,
                           bool optimizing, const Deadline& deadline);
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

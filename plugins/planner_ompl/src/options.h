@@ -1,5 +1,5 @@
-// The `options:` map of the ompl planner, parsed in one place into a struct
-// with defaults and units (as ceres::Solver::Options).
+// The `options:` map of the ompl planner, parsed in one place (parseOptions)
+// into a struct with defaults and units.
 #pragma once
 
 #include <string>
@@ -7,14 +7,14 @@
 
 #include "narrowgap/options.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 // Names accepted by the `algorithm` option: OMPL's class names.
 const std::vector<std::string>& algorithmNames();
 // True for the asymptotically optimal planners, which use the clearance objective.
 bool isOptimizingAlgorithm(const std::string& algorithm);
 
-struct OmplPlannerOptions {
+struct Options {
   // The OMPL planner. RRTConnect finds a feasible path fast; the smoothing below
   // then gives it clearance. RRTstar, BITstar and PRMstar optimise the clearance
   // objective until max_iterations (or the time limit).
@@ -60,9 +60,15 @@ struct OmplPlannerOptions {
   // Objective of the optimizing planners: cost = length * (1 + clearance_weight * deficit^2),
   // deficit = max(0, 1 - clearance / preferred_clearance).
   double clearance_weight = 4.0;
+
+  // Throws OptionsError naming the first field outside its range. `given`, the
+  // options the fields were read from, supplies the text and place of the
+  // offending value for the message; empty for options built in code.
+  void validate(const PluginOptions& given = PluginOptions()) const;
 };
 
-// Reads every option (throws OptionsError naming the key for a bad value or an unknown key).
-OmplPlannerOptions parseOptions(const PluginOptions& options);
+// Reads each key above once, validates, and rejects unknown keys (throws
+// OptionsError naming the key).
+Options parseOptions(const PluginOptions& options);
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 namespace {
 
@@ -158,4 +158,4 @@ Polyline pullTaut(SphereProbe& probe, const Polyline& path, double spacing_mm, d
   return current;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -9,7 +9,7 @@
 
 #include "sphere_probe.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 using Polyline = std::vector<Eigen::Vector3d>;
 
@@ -58,4 +58,4 @@ Polyline densify(const Polyline& path, double spacing_mm);
 // a narrow hole.
 Polyline pullTaut(SphereProbe& probe, const Polyline& path, double spacing_mm, double resolution_mm, int passes);
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -3,4 +3,4 @@
 
 #include "ompl_planner.h"
 
-NARROWGAP_REGISTER_PLANNER_PLUGIN("ompl", "0.1.0", "OMPL 1.5 sphere path planner", narrowgap::ompl_planner::OmplPlanner)
+NARROWGAP_REGISTER_PLANNER_PLUGIN("ompl", "0.1.0", "OMPL 1.5 sphere path planner", narrowgap::planner_ompl::OmplPlanner)

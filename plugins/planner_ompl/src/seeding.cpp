@@ -2,7 +2,7 @@
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace ob = ompl::base;
 
 std::uint32_t streamSeed(std::uint64_t seed, std::uint64_t stream) {
@@ -57,4 +57,4 @@ ob::PlannerStatus RepeatablePrmStar::solve(const ob::PlannerTerminationCondition
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

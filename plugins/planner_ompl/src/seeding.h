@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <memory>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 // A non-zero 32-bit seed for one stream of one request (splitmix64).
 std::uint32_t streamSeed(std::uint64_t seed, std::uint64_t stream);
@@ -52,4 +52,4 @@ class RepeatablePrmStar : public ompl::geometric::PRMstar {
   unsigned int improvement_milestones_ = 500;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -2,7 +2,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace ob = ompl::base;
 
 namespace {
@@ -34,4 +34,4 @@ bool SphereMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2
   return false;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

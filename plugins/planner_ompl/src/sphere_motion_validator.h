@@ -11,7 +11,7 @@
 #include "path_check.h"
 #include "sphere_probe.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 class SphereMotionValidator : public ompl::base::MotionValidator {
  public:
@@ -31,4 +31,4 @@ class SphereMotionValidator : public ompl::base::MotionValidator {
   Eigen::Vector3d goal_W_;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

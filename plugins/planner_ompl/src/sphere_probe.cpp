@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 double checkMargin(double radius_mm, double spacing_mm) {
   const double half = 0.5 * spacing_mm;
@@ -19,4 +19,4 @@ Eigen::Vector3d SphereProbe::gradient(const Eigen::Vector3d& p_W, double h_mm) {
   return g;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -9,7 +9,7 @@
 #include "narrowgap/collision_world.h"
 #include "narrowgap/geometry.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 // Inflation that makes discrete checks conservative: when two centres at most
 // `spacing_mm` apart are free for a sphere of radius r + margin, the sphere of
@@ -75,4 +75,4 @@ class SphereProbe {
   std::uint64_t free_queries_ = 0;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <iterator>
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace ob = ompl::base;
 
 namespace {
@@ -133,4 +133,4 @@ bool SphereStateSampler::retract(Eigen::Vector3d& p_W) {
   return true;
 }
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

@@ -13,7 +13,7 @@
 
 #include "sphere_probe.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 
 // A path to sample around, cut into pieces at most 1 mm long, each weighted by
 // its length over its clearance: narrow stretches, where a tree needs its
@@ -65,4 +65,4 @@ class SphereStateSampler : public ompl::base::RealVectorStateSampler {
   SamplingBias bias_;
 };
 
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl

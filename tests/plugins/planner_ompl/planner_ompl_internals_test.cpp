@@ -15,7 +15,7 @@
 #include "seeding.h"
 #include "sphere_probe.h"
 
-namespace narrowgap::ompl_planner {
+namespace narrowgap::planner_ompl {
 namespace {
 
 using conformance::ObstacleWorld;
@@ -205,7 +205,7 @@ TEST(OmplPlanner, IgnoresOmplsGlobalRngState) {
 }
 
 }  // namespace
-}  // namespace narrowgap::ompl_planner
+}  // namespace narrowgap::planner_ompl
 
 // This binary links the conformance library for its fixtures only; the suite
 // itself is instantiated in its own test binary.
