@@ -8,15 +8,15 @@ if(NOT Ceres_FOUND)
 endif()
 
 add_library(narrowgap_ik_ceres_core STATIC
-  ceres_ik.cpp
-  ceres_ik_options.cpp
-  ik_cost.cpp
-  target_errors.cpp)
-target_include_directories(narrowgap_ik_ceres_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  src/ceres_ik.cpp
+  src/options.cpp
+  src/ik_cost.cpp
+  src/target_errors.cpp)
+target_include_directories(narrowgap_ik_ceres_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(narrowgap_ik_ceres_core PUBLIC narrowgap::framework Ceres::ceres)
 set_target_properties(narrowgap_ik_ceres_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 narrowgap_project_target(narrowgap_ik_ceres_core)
 
-narrowgap_add_plugin(ik_ceres SOURCES plugin.cpp LIBRARIES narrowgap_ik_ceres_core)
+narrowgap_add_plugin(ik_ceres SOURCES src/plugin.cpp LIBRARIES narrowgap_ik_ceres_core)

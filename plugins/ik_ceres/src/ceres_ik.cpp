@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 namespace {
 
 const ManikinModel& requireModel(const std::shared_ptr<const ManikinModel>& model) {
@@ -12,7 +12,7 @@ const ManikinModel& requireModel(const std::shared_ptr<const ManikinModel>& mode
   return *model;
 }
 
-ceres::Solver::Options makeSolverOptions(const CeresIkOptions& o) {
+ceres::Solver::Options makeSolverOptions(const Options& o) {
   ceres::Solver::Options s;
   s.minimizer_type = ceres::TRUST_REGION;
   s.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -40,9 +40,9 @@ int iterationsOf(const ceres::Solver::Summary& summary) {
 }  // namespace
 
 CeresIk::CeresIk(const IkSetup& setup, const PluginOptions& options)
-    : CeresIk(setup.model, CeresIkOptions::fromPluginOptions(options)) {}
+    : CeresIk(setup.model, parseOptions(options)) {}
 
-CeresIk::CeresIk(std::shared_ptr<const ManikinModel> model, const CeresIkOptions& options)
+CeresIk::CeresIk(std::shared_ptr<const ManikinModel> model, const Options& options)
     : model_(std::move(model)),
       options_(options),
       solver_options_(makeSolverOptions(options)),
@@ -257,4 +257,4 @@ IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
   return result;
 }
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

@@ -6,7 +6,7 @@
 // comfort, balance and repulsion terms could bias them. Solving is therefore
 // lexicographic in two stages: the full objective first; if a target is still
 // missed by more than its tolerance, a second stage from that result with the
-// soft terms scaled by CeresIkOptions::final_stage_scale, which keeps the
+// soft terms scaled by Options::final_stage_scale, which keeps the
 // posture chosen by the first stage but lets the targets win.
 //
 // Ceres clips a Levenberg-Marquardt step at the bounds, which stalls when a
@@ -17,7 +17,7 @@
 // ones from a far start, where long steps end among the bounds.
 //
 // Each stage stops as soon as the targets are met and the soft terms have
-// (nearly) stopped improving (CeresIkOptions::soft_relative_tolerance), the
+// (nearly) stopped improving (Options::soft_relative_tolerance), the
 // second as soon as the targets are met: with heavy target weights, moving
 // far along the targets' curved solution set takes many short steps, and
 // along a trace the next solve continues from there anyway.
@@ -38,24 +38,24 @@
 
 #include <memory>
 
-#include "ceres_ik_options.h"
+#include "options.h"
 #include "ik_cost.h"
 #include "narrowgap/ik_solver.h"
 #include "target_errors.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 
 class CeresIk final : public IkSolver {
  public:
   // Throws OptionsError for bad options, std::invalid_argument without a model.
   CeresIk(const IkSetup& setup, const PluginOptions& options);
-  CeresIk(std::shared_ptr<const ManikinModel> model, const CeresIkOptions& options);
+  CeresIk(std::shared_ptr<const ManikinModel> model, const Options& options);
 
   IkCapabilities capabilities() const override;
   std::unique_ptr<IkSolver> clone() const override;
   IkResult solve(const IkProblem& problem, Eigen::VectorXd& q) override;
 
-  const CeresIkOptions& options() const { return options_; }
+  const Options& options() const { return options_; }
 
  private:
   // Ends a stage early, after an accepted step, once the targets are met.
@@ -101,7 +101,7 @@ class CeresIk final : public IkSolver {
                                   double radius);
 
   std::shared_ptr<const ManikinModel> model_;
-  CeresIkOptions options_;
+  Options options_;
   ceres::Solver::Options solver_options_;
   std::unique_ptr<ceres::Context> context_;
   std::unique_ptr<IkCost> cost_;
@@ -115,4 +115,4 @@ class CeresIk final : public IkSolver {
   std::vector<double> residuals_, jacobian_;  // scratch of pinBlockingBounds()
 };
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <exception>
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 namespace {
 
 using RowMajorMap = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
@@ -172,10 +172,16 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals, double
   }
   std::fill(residuals, residuals + layout_.num_residuals, 0.0);
   double* jac = (jacobians && jacobians[0]) ? jacobians[0] : nullptr;
-  RowMajorMap J(jac, jac ? layout_.num_residuals : 0, jac ? n : 0);
-  if (jac) J.setZero();
-  const auto freeColumns = [&](const Eigen::MatrixXd& full) { return full(Eigen::all, layout_.free); };
+  if (jac) std::fill(jac, jac + static_cast<std::size_t>(layout_.num_residuals) * n, 0.0);
+  evaluateTargets(residuals, jac);
+  evaluateSoftTerms(residuals, jac);
+  return true;
+}
 
+void IkCost::evaluateTargets(double* residuals, double* jac) const {
+  const int n = static_cast<int>(layout_.free.size());
+  RowMajorMap J(jac, jac ? layout_.num_residuals : 0, jac ? n : 0);
+  const auto freeColumns = [&](const Eigen::MatrixXd& full) { return full(Eigen::all, layout_.free); };
   const double wt = weights_.target_sqrt;
   const double wo = wt * weights_.orientation_length_mm;
   for (std::size_t i = 0; i < layout_.targets.size(); ++i) {
@@ -211,7 +217,12 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals, double
       }
     }
   }
+}
 
+void IkCost::evaluateSoftTerms(double* residuals, double* jac) const {
+  const int n = static_cast<int>(layout_.free.size());
+  RowMajorMap J(jac, jac ? layout_.num_residuals : 0, jac ? n : 0);
+  const auto freeColumns = [&](const Eigen::MatrixXd& full) { return full(Eigen::all, layout_.free); };
   for (int k = 0; k < n; ++k) {
     const int j = layout_.free[k];
     residuals[layout_.comfort_row + k] = sqrt_comfort_[k] * (q_[j] - model_.links[j].neutral);
@@ -258,7 +269,6 @@ bool IkCost::Evaluate(double const* const* parameters, double* residuals, double
       J.row(row) = slope * (sd.normal_W.transpose() * freeColumns(J3_));
     }
   }
-  return true;
 }
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

@@ -25,7 +25,7 @@
 #include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/manikin/model.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 
 // The structure of one IK problem: which rows mean what. Two problems with an
 // equal layout reuse the same ceres::Problem.
@@ -81,6 +81,11 @@ class IkCost final : public ceres::CostFunction {
   // of the previous evaluation.
   void update(const double* x) const;
   double repulsive(double d_mm, double scale, double* slope) const;
+  // The rows of Evaluate at the point of the last update(): the hard targets,
+  // then the soft terms (comfort, balance, obstacles, self-collision pairs).
+  // `jac` is the row-major Jacobian over the free joints, or null.
+  void evaluateTargets(double* residuals, double* jac) const;
+  void evaluateSoftTerms(double* residuals, double* jac) const;
 
   const ManikinModel& model_;
   IkLayout layout_;
@@ -100,4 +105,4 @@ class IkCost final : public ceres::CostFunction {
   mutable std::vector<int> self_order_;
 };
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

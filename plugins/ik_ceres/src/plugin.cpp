@@ -2,4 +2,4 @@
 #include "ceres_ik.h"
 #include "narrowgap/plugin.h"
 
-NARROWGAP_REGISTER_IK_PLUGIN("ceres", "0.1.0", "Ceres 2.1 bounded least squares", narrowgap::CeresIk)
+NARROWGAP_REGISTER_IK_PLUGIN("ceres", "0.1.0", "Ceres 2.1 bounded least squares", narrowgap::ik_ceres::CeresIk)

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 
 void measureTargets(const KinematicsData& data, const IkProblem& problem, TargetErrors& out) {
   out = TargetErrors();
@@ -26,4 +26,4 @@ void measureTargets(const KinematicsData& data, const IkProblem& problem, Target
   }
 }
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

@@ -5,7 +5,7 @@
 #include "narrowgap/ik_solver.h"
 #include "narrowgap/manikin/kinematics.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 
 struct TargetErrors {
   double position_mm = 0.0;      // largest over the targets
@@ -20,4 +20,4 @@ struct TargetErrors {
 // updateFrames).
 void measureTargets(const KinematicsData& data, const IkProblem& problem, TargetErrors& out);
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

@@ -10,7 +10,7 @@
 #include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/ik_test_manikin.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 namespace {
 
 IkSetup smallSetup() {
@@ -221,4 +221,4 @@ TEST(CeresIk, CapabilitiesAreAllOn) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

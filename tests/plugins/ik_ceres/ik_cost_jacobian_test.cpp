@@ -9,7 +9,7 @@
 #include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/ik_test_manikin.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 namespace {
 
 using conformance::AnalyticWorld;
@@ -124,4 +124,4 @@ TEST(IkCostJacobian, ResidualsOnlyAndWithJacobianAgree) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres
