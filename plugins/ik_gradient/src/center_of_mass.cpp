@@ -1,6 +1,6 @@
 #include "center_of_mass.h"
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 CenterOfMass::CenterOfMass(const ManikinModel& model)
     : subtree_mass_kg_(model.links.size(), 0.0), subtree_moment_W_(model.links.size(), Eigen::Vector3d::Zero()) {
@@ -48,4 +48,4 @@ void CenterOfMass::jacobian(const ManikinModel& model, const KinematicsData& dat
   }
 }
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

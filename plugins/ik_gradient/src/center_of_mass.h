@@ -9,7 +9,7 @@
 
 #include "narrowgap/manikin/kinematics.h"
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 class CenterOfMass {
  public:
@@ -29,4 +29,4 @@ class CenterOfMass {
   std::vector<Eigen::Vector3d> subtree_moment_W_;  // sum of m * p_W over the subtree, kg mm
 };
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

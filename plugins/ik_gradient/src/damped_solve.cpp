@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 namespace {
 
 // Consecutive rejected steps after which the solve ends.
@@ -27,7 +27,7 @@ constexpr double kRetryFactor = 100.0;
 
 DampedSolve::DampedSolve(const ManikinModel& model) : evals_{Evaluation(model), Evaluation(model)}, evaluator_(model) {}
 
-IkResult DampedSolve::run(const IkProblem& problem, std::span<const int> free_joints, const GradientIkOptions& options,
+IkResult DampedSolve::run(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
                           Eigen::VectorXd& q) {
   start(problem, free_joints, options, q);
   if (!cur_->finite) message_ = "objective not finite at the warm start";
@@ -38,7 +38,7 @@ IkResult DampedSolve::run(const IkProblem& problem, std::span<const int> free_jo
   return result;
 }
 
-void DampedSolve::start(const IkProblem& problem, std::span<const int> free_joints, const GradientIkOptions& options,
+void DampedSolve::start(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
                         Eigen::VectorXd& q) {
   options_ = options;
   free_ = free_joints;
@@ -254,4 +254,4 @@ void DampedSolve::finish(const IkProblem& problem, Eigen::VectorXd& q, IkResult&
   if (message_) result.message = message_;
 }
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

@@ -10,11 +10,11 @@
 #include <span>
 
 #include "evaluation.h"
-#include "gradient_ik_options.h"
+#include "options.h"
 #include "narrowgap/ik_solver.h"
 #include "null_space_step.h"
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 class DampedSolve {
  public:
@@ -22,13 +22,13 @@ class DampedSolve {
 
   // Solves `problem` (checked) over `free_joints` (distinct, in range) from
   // the warm start q; writes only q[free_joints].
-  IkResult run(const IkProblem& problem, std::span<const int> free_joints, const GradientIkOptions& options,
+  IkResult run(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
                Eigen::VectorXd& q);
 
  private:
   enum class Next { kContinue, kStop };
 
-  void start(const IkProblem& problem, std::span<const int> free_joints, const GradientIkOptions& options,
+  void start(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
              Eigen::VectorXd& q);
   // One step from the current iterate: compute, try, accept or reject.
   Next iterate(Eigen::VectorXd& q);
@@ -50,7 +50,7 @@ class DampedSolve {
   ProblemEvaluator evaluator_;
   NullSpaceStep step_;
   StepProblem step_problem_;
-  GradientIkOptions options_;
+  Options options_;
   std::span<const int> free_;
   Eigen::VectorXd q_start_, q_trial_, q_met_, e_lin_, a_dq_, dq_correction_;
   Eigen::VectorXd room_lower_, room_upper_;
@@ -63,4 +63,4 @@ class DampedSolve {
   const char* message_ = nullptr;
 };
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

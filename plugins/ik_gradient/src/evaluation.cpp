@@ -6,7 +6,7 @@
 #include "frame_task.h"
 #include "repulsive_residual.h"
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 namespace {
 
 // Prismatic joints weigh like revolute ones per this length in the metric floor.
@@ -18,7 +18,7 @@ constexpr double kDegreesPerRadian = 57.29577951308232;
 ProblemEvaluator::ProblemEvaluator(const ManikinModel& model) : model_(model), com_(model) {}
 
 void ProblemEvaluator::configure(const IkProblem& problem, std::span<const int> free_joints,
-                                 const GradientIkOptions& options, std::span<Evaluation> evals) {
+                                 const Options& options, std::span<Evaluation> evals) {
   problem_ = &problem;
   options_ = options;
   free_ = free_joints;
@@ -189,4 +189,4 @@ void ProblemEvaluator::addDistanceRow(Evaluation& ev, double r, double dr_dd, co
   ++ev.k;
 }
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

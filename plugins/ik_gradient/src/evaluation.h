@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "center_of_mass.h"
-#include "gradient_ik_options.h"
+#include "options.h"
 #include "narrowgap/collision_world.h"
 #include "narrowgap/ik_solver.h"
 #include "narrowgap/manikin/kinematics.h"
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 struct Evaluation {
   explicit Evaluation(const ManikinModel& model) : kin(model) {}
@@ -43,7 +43,7 @@ class ProblemEvaluator {
 
   // Sizes everything for `problem` (already checked) moving the joints
   // `free_joints` (distinct), and the evaluations. Both spans outlive the solve.
-  void configure(const IkProblem& problem, std::span<const int> free_joints, const GradientIkOptions& options,
+  void configure(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
                  std::span<Evaluation> evals);
   // Fills `ev` at configuration q; moves problem.world's body to q when the
   // problem avoids obstacles or self-collision.
@@ -69,7 +69,7 @@ class ProblemEvaluator {
 
   const ManikinModel& model_;
   const IkProblem* problem_ = nullptr;
-  GradientIkOptions options_;
+  Options options_;
   std::span<const int> free_;
   int m_ = 0, k_capacity_ = 0;
   double orientation_scale_mm_ = 57.29577951308232;
@@ -82,4 +82,4 @@ class ProblemEvaluator {
   std::vector<ShapeDistance> body_distances_, self_distances_;
 };
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

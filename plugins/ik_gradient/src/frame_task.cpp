@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 int frameTaskRows(const FrameTarget& target) {
   switch (target.orientation) {
@@ -70,4 +70,4 @@ void frameTaskJacobian(const FrameTarget& target, const Eigen::MatrixXd& J_WF, s
   }
 }
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

@@ -14,7 +14,7 @@
 
 #include "narrowgap/ik_solver.h"
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 // Number of residual rows of a target (3, 5 or 6).
 int frameTaskRows(const FrameTarget& target);
@@ -36,4 +36,4 @@ FrameTaskError frameTaskResidual(const FrameTarget& target, const Eigen::Isometr
 void frameTaskJacobian(const FrameTarget& target, const Eigen::MatrixXd& J_WF, std::span<const int> free_joints,
                        double orientation_scale_mm, Eigen::Ref<Eigen::MatrixXd> J_rows);
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

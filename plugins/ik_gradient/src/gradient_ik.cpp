@@ -9,7 +9,7 @@
 #include "damped_solve.h"
 #include "narrowgap/manikin/model.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_gradient {
 namespace {
 
 bool isRotation(const Eigen::Matrix3d& R) {
@@ -52,19 +52,18 @@ struct GradientIk::Workspace {
     free.reserve(model.links.size());
   }
 
-  gradient::DampedSolve solve;
+  DampedSolve solve;
   std::vector<char> joint_mark;
   std::vector<int> free;  // IkProblem::free_joints without repeats
 };
 
 GradientIk::GradientIk(const IkSetup& setup, const PluginOptions& options)
-    : GradientIk(setup.model, GradientIkOptions::fromPluginOptions(options)) {}
+    : GradientIk(setup.model, parseOptions(options)) {}
 
-GradientIk::GradientIk(std::shared_ptr<const ManikinModel> model, const GradientIkOptions& options)
+GradientIk::GradientIk(std::shared_ptr<const ManikinModel> model, const Options& options)
     : model_(std::move(model)), options_(options) {
   if (!model_) throw std::invalid_argument("gradient IK: no manikin model");
-  std::string why;
-  if (!options_.isValid(&why)) throw std::invalid_argument("gradient IK: " + why);
+  options_.validate();
   ws_ = std::make_unique<Workspace>(*model_);
 }
 
@@ -93,4 +92,4 @@ IkResult GradientIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
   return ws_->solve.run(problem, ws_->free, options_, q);
 }
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_gradient

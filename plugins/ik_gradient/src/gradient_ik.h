@@ -33,29 +33,29 @@
 
 #include <memory>
 
-#include "gradient_ik_options.h"
+#include "options.h"
 #include "narrowgap/ik_solver.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_gradient {
 
 class GradientIk final : public IkSolver {
  public:
   GradientIk(const IkSetup& setup, const PluginOptions& options);
-  GradientIk(std::shared_ptr<const ManikinModel> model, const GradientIkOptions& options);
+  GradientIk(std::shared_ptr<const ManikinModel> model, const Options& options);
   ~GradientIk() override;
 
   IkCapabilities capabilities() const override;
   std::unique_ptr<IkSolver> clone() const override;
   IkResult solve(const IkProblem& problem, Eigen::VectorXd& q) override;
 
-  const GradientIkOptions& options() const { return options_; }
+  const Options& options() const { return options_; }
 
  private:
   struct Workspace;
 
   std::shared_ptr<const ManikinModel> model_;
-  GradientIkOptions options_;
+  Options options_;
   std::unique_ptr<Workspace> ws_;
 };
 
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_gradient

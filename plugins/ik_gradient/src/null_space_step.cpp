@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 namespace {
 
 // Passes of "stop at the limit, drop the joint, solve again" per step; what
@@ -117,4 +117,4 @@ bool NullSpaceStep::compute(const StepProblem& p) {
   return true;
 }
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

@@ -7,7 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 struct StepProblem {
   const Eigen::MatrixXd* J = nullptr;  // m x n hard-target rows
@@ -56,4 +56,4 @@ class NullSpaceStep {
   int saturated_ = 0;
 };
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

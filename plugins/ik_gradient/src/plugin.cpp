@@ -3,4 +3,4 @@
 #include "narrowgap/plugin.h"
 
 NARROWGAP_REGISTER_IK_PLUGIN("gradient", "0.1.0", "Damped least squares with null-space objectives (Eigen)",
-                             narrowgap::GradientIk)
+                             narrowgap::ik_gradient::GradientIk)

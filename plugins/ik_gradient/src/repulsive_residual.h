@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 
 struct RepulsiveResidual {
   double r = 0.0;       // residual, sqrt(eta) per mm
@@ -30,4 +30,4 @@ inline RepulsiveResidual repulsiveResidual(double d_mm, double eta, double d_sta
   return out;
 }
 
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

@@ -8,7 +8,7 @@
 #include <cstdlib>
 
 #include "gradient_ik.h"
-#include "ik_test_helpers.h"
+#include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/analytic_world.h"
 #include "test_manikin.h"
 
@@ -36,7 +36,7 @@ extern "C" void* malloc(std::size_t size) {
 }
 #endif
 
-namespace narrowgap {
+namespace narrowgap::ik_gradient {
 namespace {
 
 long allocationsDuring(const std::function<void()>& work) {
@@ -52,12 +52,12 @@ TEST(GradientIkAllocations, TraceSolvesDoNotAllocateInTheLoop) {
   const auto model = testing::buildTestManikin();
   const Eigen::VectorXd home = testing::testStandingConfiguration(*model);
   const auto free = testing::rightArmFreeJoints(*model);
-  GradientIk solver(model, GradientIkOptions{});
+  GradientIk solver(model, Options{});
   const auto body = std::shared_ptr<const BodyGeometry>(model, &model->body);
-  const auto data = testing::kinematicsAt(*model, home);
+  const auto data = conformance::kinematicsAt(*model, home);
   conformance::AnalyticWorld world(
       body, {{data.X_WF[model->right_hand.end_effector].translation() + Eigen::Vector3d(260, 30, 240), 20.0}});
-  IkProblem p = testing::rightReach(*model, data, FrameTarget::Orientation::kFull, free);
+  IkProblem p = conformance::reachProblem(*model, data, Side::kRight, FrameTarget::Orientation::kFull, free);
   p.targets[0].p_W += Eigen::Vector3d(200.0, 0.0, 200.0);
   p.targets[0].orientation = FrameTarget::Orientation::kNone;
   p.world = &world;
@@ -84,4 +84,4 @@ TEST(GradientIkAllocations, TraceSolvesDoNotAllocateInTheLoop) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_gradient

@@ -8,16 +8,16 @@
 #include <limits>
 
 #include "gradient_ik.h"
-#include "ik_test_helpers.h"
+#include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/analytic_world.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "test_manikin.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_gradient {
 namespace {
 
 using conformance::AnalyticWorld;
-using testing::kinematicsAt;
+using conformance::kinematicsAt;
 
 class GradientIkAvoidance : public ::testing::Test {
  protected:
@@ -26,11 +26,11 @@ class GradientIkAvoidance : public ::testing::Test {
     body_ = std::shared_ptr<const BodyGeometry>(model_, &model_->body);
     home_ = testing::testStandingConfiguration(*model_);
     free_ = testing::rightArmFreeJoints(*model_);
-    solver_ = std::make_unique<GradientIk>(model_, GradientIkOptions{});
+    solver_ = std::make_unique<GradientIk>(model_, Options{});
   }
 
   IkProblem reachFromHome(const Eigen::Vector3d& offset_W) const {
-    IkProblem p = testing::rightReach(*model_, kinematicsAt(*model_, home_), FrameTarget::Orientation::kNone, free_);
+    IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, home_), Side::kRight, FrameTarget::Orientation::kNone, free_);
     p.targets[0].p_W += offset_W;
     return p;
   }
@@ -82,11 +82,11 @@ TEST_F(GradientIkAvoidance, ObstaclePotentialPushesTheArmAway) {
     Eigen::VectorXd q_on = q_off;
     const IkResult r = solver_->solve(p, q_on);
     EXPECT_TRUE(r.converged()) << r.message;
-    EXPECT_TRUE(testing::allTargetsMet(*model_, q_on, p));
+    EXPECT_TRUE(conformance::allTargetsMet(*model_, q_on, p));
     EXPECT_GT(side.queries(), 0);
     const double d_on = nearest(*model_, side, q_on, arm);
     EXPECT_GT(d_on, gap + 2.0) << "sign " << sign;
-    EXPECT_TRUE(testing::withinLimits(*model_, q_on));
+    EXPECT_TRUE(conformance::withinLimits(*model_, q_on));
   }
 }
 
@@ -153,7 +153,7 @@ TEST_F(GradientIkAvoidance, SelfCollisionAvoidanceKeepsTheHandOffTheBody) {
   Eigen::VectorXd q_on = home_;
   const IkResult r = solver_->solve(p, q_on);
   EXPECT_TRUE(r.converged()) << r.message;
-  EXPECT_TRUE(testing::allTargetsMet(*model_, q_on, p));
+  EXPECT_TRUE(conformance::allTargetsMet(*model_, q_on, p));
   EXPECT_GT(world.queries(), 0);
   EXPECT_GT(selfNearest(q_on), d_off + 1.0) << "off " << d_off;
 }
@@ -200,4 +200,4 @@ TEST_F(GradientIkAvoidance, WorldIsLeftAtTheReturnedConfiguration) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_gradient

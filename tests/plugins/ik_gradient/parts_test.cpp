@@ -8,19 +8,18 @@
 
 #include "center_of_mass.h"
 #include "frame_task.h"
-#include "gradient_ik_options.h"
-#include "ik_test_helpers.h"
 #include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "null_space_step.h"
+#include "options.h"
 #include "repulsive_residual.h"
 #include "test_manikin.h"
 
-namespace narrowgap::gradient {
+namespace narrowgap::ik_gradient {
 namespace {
 
 using testing::buildTestManikin;
-using testing::kinematicsAt;
+using conformance::kinematicsAt;
 
 Eigen::VectorXd residualAt(const ManikinModel& model, const Eigen::VectorXd& q, const FrameTarget& target,
                            double scale) {
@@ -246,22 +245,22 @@ TEST(NullSpaceStep, LimitsTheLargestJointChange) {
   EXPECT_NEAR(step.dq().cwiseAbs().maxCoeff(), 0.05, 1e-12);
 }
 
-TEST(GradientIkOptions, ReadsKnownOptionsAndRejectsOthers) {
+TEST(Options, ReadsKnownOptionsAndRejectsOthers) {
   PluginOptions o;
   o.set("max_iterations", "20");
   o.set("damping", "1e-4");
   o.set("null_space_gain", "0.5");
-  const GradientIkOptions parsed = GradientIkOptions::fromPluginOptions(o);
+  const Options parsed = parseOptions(o);
   EXPECT_EQ(parsed.max_iterations, 20);
   EXPECT_DOUBLE_EQ(parsed.damping, 1e-4);
   EXPECT_DOUBLE_EQ(parsed.null_space_gain, 0.5);
-  EXPECT_TRUE(parsed.isValid(nullptr));
-  EXPECT_TRUE(GradientIkOptions{}.isValid(nullptr));
+  EXPECT_NO_THROW(parsed.validate(o));
+  EXPECT_NO_THROW(Options{}.validate());
 
   PluginOptions unknown;
   unknown.set("dampin", "1e-4", "study.yaml:12");
   try {
-    GradientIkOptions::fromPluginOptions(unknown);
+    parseOptions(unknown);
     FAIL() << "an unknown option was accepted";
   } catch (const OptionsError& e) {
     EXPECT_EQ(e.key(), "dampin");
@@ -269,11 +268,11 @@ TEST(GradientIkOptions, ReadsKnownOptionsAndRejectsOthers) {
   }
   PluginOptions bad;
   bad.set("null_space_gain", "2");
-  EXPECT_THROW(GradientIkOptions::fromPluginOptions(bad), OptionsError);
+  EXPECT_THROW(parseOptions(bad), OptionsError);
   PluginOptions text;
   text.set("max_iterations", "many");
-  EXPECT_THROW(GradientIkOptions::fromPluginOptions(text), OptionsError);
+  EXPECT_THROW(parseOptions(text), OptionsError);
 }
 
 }  // namespace
-}  // namespace narrowgap::gradient
+}  // namespace narrowgap::ik_gradient

@@ -2,12 +2,12 @@
 // and bad options turned into bad input.
 #include <gtest/gtest.h>
 
-#include "ik_test_helpers.h"
+#include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/error.h"
 #include "narrowgap/plugin/registry.h"
 #include "test_manikin.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_gradient {
 namespace {
 
 class GradientIkPlugin : public ::testing::Test {
@@ -42,7 +42,7 @@ TEST_F(GradientIkPlugin, CreatesASolverThatSolves) {
               caps.self_collision_avoidance);
   const ManikinModel& model = *setup_.model;
   const Eigen::VectorXd home = testing::testStandingConfiguration(model);
-  IkProblem p = testing::rightReach(model, testing::kinematicsAt(model, home), FrameTarget::Orientation::kNone,
+  IkProblem p = conformance::reachProblem(model, conformance::kinematicsAt(model, home), Side::kRight, FrameTarget::Orientation::kNone,
                                     testing::rightArmFreeJoints(model));
   p.targets[0].p_W += Eigen::Vector3d(200.0, 0.0, 150.0);
   Eigen::VectorXd q = home;
@@ -62,4 +62,4 @@ TEST_F(GradientIkPlugin, BadOptionsAreBadInput) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_gradient

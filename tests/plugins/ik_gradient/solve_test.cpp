@@ -7,18 +7,17 @@
 #include <random>
 
 #include "gradient_ik.h"
-#include "ik_test_helpers.h"
 #include "narrowgap/conformance/ik_cases.h"
 #include "test_manikin.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_gradient {
 namespace {
 
-using testing::allTargetsMet;
-using testing::kinematicsAt;
-using testing::measure;
-using testing::othersUnchanged;
-using testing::withinLimits;
+using conformance::allTargetsMet;
+using conformance::kinematicsAt;
+using conformance::measureTarget;
+using conformance::othersUnchanged;
+using conformance::withinLimits;
 
 class GradientIkSolve : public ::testing::Test {
  protected:
@@ -26,12 +25,12 @@ class GradientIkSolve : public ::testing::Test {
     model_ = testing::buildTestManikin();
     home_ = testing::testStandingConfiguration(*model_);
     free_ = testing::rightArmFreeJoints(*model_);
-    solver_ = std::make_unique<GradientIk>(model_, GradientIkOptions{});
+    solver_ = std::make_unique<GradientIk>(model_, Options{});
   }
 
   // The right hand moved by offset from where it is at home, the sole locked.
   IkProblem reachFromHome(const Eigen::Vector3d& offset_W, FrameTarget::Orientation orientation) const {
-    IkProblem p = testing::rightReach(*model_, kinematicsAt(*model_, home_), orientation, free_);
+    IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, home_), Side::kRight, orientation, free_);
     p.targets[0].p_W += offset_W;
     return p;
   }
@@ -49,8 +48,8 @@ TEST_F(GradientIkSolve, RandomTargetsAreMetFromANearbyWarmStart) {
   for (int i = 0; i < cases; ++i) {
     const auto orientation = i % 2 ? FrameTarget::Orientation::kFull : FrameTarget::Orientation::kNone;
     const Eigen::VectorXd q_goal = conformance::randomConfiguration(*model_, home_, free_, rng, 300.0);
-    const IkProblem p = testing::rightReach(*model_, kinematicsAt(*model_, q_goal), orientation, free_);
-    Eigen::VectorXd q = testing::perturb(*model_, q_goal, free_, rng, 0.2, 20.0);
+    const IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, q_goal), Side::kRight, orientation, free_);
+    Eigen::VectorXd q = conformance::perturbed(*model_, q_goal, free_, rng, 0.2, 20.0);
     const Eigen::VectorXd q_in = q;
     const IkResult r = solver_->solve(p, q);
     EXPECT_TRUE(withinLimits(*model_, q)) << "case " << i;
@@ -76,10 +75,10 @@ TEST_F(GradientIkSolve, ColdReachesFromHomeConvergeAndKeepTheFoot) {
     ASSERT_TRUE(r.converged()) << "case " << i << ": " << ikStatusName(r.status) << " " << r.message;
     const KinematicsData done = kinematicsAt(*model_, q);
     EXPECT_LE((done.X_WF[model_->right_foot.sole].translation() - p_sole).norm(), p.position_tolerance_mm + 1e-9);
-    EXPECT_LE(measure(*model_, q, p.targets[1]).orientation_rad, p.orientation_tolerance_rad + 1e-9);
-    EXPECT_LE(measure(*model_, q, p.targets[0]).position_mm, p.position_tolerance_mm + 1e-9);
-    EXPECT_NEAR(r.position_error_mm, std::max(measure(*model_, q, p.targets[0]).position_mm,
-                                              measure(*model_, q, p.targets[1]).position_mm), 1e-9);
+    EXPECT_LE(measureTarget(*model_, q, p.targets[1]).orientation_rad, p.orientation_tolerance_rad + 1e-9);
+    EXPECT_LE(measureTarget(*model_, q, p.targets[0]).position_mm, p.position_tolerance_mm + 1e-9);
+    EXPECT_NEAR(r.position_error_mm, std::max(measureTarget(*model_, q, p.targets[0]).position_mm,
+                                              measureTarget(*model_, q, p.targets[1]).position_mm), 1e-9);
   }
 }
 
@@ -103,7 +102,7 @@ TEST_F(GradientIkSolve, WarmStartedMillimetreTraceTakesFewIterations) {
       EXPECT_LE(r.iterations, 8) << "step " << k;
       iterations.push_back(r.iterations);
     }
-    EXPECT_LE(testing::median(iterations), 3.0);
+    EXPECT_LE(conformance::median(iterations), 3.0);
   }
 }
 
@@ -117,8 +116,8 @@ TEST_F(GradientIkSolve, UnreachableTargetIsAStatusAndLimitsHold) {
   ASSERT_EQ(r.targets_met.size(), 2u);
   EXPECT_FALSE(r.targets_met[0]);
   EXPECT_GT(r.position_error_mm, p.position_tolerance_mm);
-  EXPECT_NEAR(r.position_error_mm, std::max(measure(*model_, q, p.targets[0]).position_mm,
-                                            measure(*model_, q, p.targets[1]).position_mm), 1e-6);
+  EXPECT_NEAR(r.position_error_mm, std::max(measureTarget(*model_, q, p.targets[0]).position_mm,
+                                            measureTarget(*model_, q, p.targets[1]).position_mm), 1e-6);
   EXPECT_TRUE(withinLimits(*model_, q));
   EXPECT_TRUE(othersUnchanged(home_, q, free_));
   // The hand got as high as it can: well above where it started.
@@ -152,9 +151,9 @@ TEST_F(GradientIkSolve, OnlyFreeJointsMoveEvenWhenListedTwice) {
     Eigen::VectorXd base = home_;
     base[model_->right_hand.wrist_rotation] = std::nextafter(0.3, 1.0);
     const Eigen::VectorXd q_goal = conformance::randomConfiguration(*model_, base, arm, rng, 0.0);
-    IkProblem p = testing::rightReach(*model_, kinematicsAt(*model_, q_goal), FrameTarget::Orientation::kNone, given);
+    IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, q_goal), Side::kRight, FrameTarget::Orientation::kNone, given);
     p.targets.resize(1);
-    Eigen::VectorXd q = testing::perturb(*model_, q_goal, arm, rng, 0.2, 0.0);
+    Eigen::VectorXd q = conformance::perturbed(*model_, q_goal, arm, rng, 0.2, 0.0);
     const Eigen::VectorXd q_in = q;
     const IkResult r = solver_->solve(p, q);
     EXPECT_NE(r.status, IkStatus::kFailed) << r.message;
@@ -216,7 +215,7 @@ TEST_F(GradientIkSolve, NoFreeJointsOrNoTargets) {
   IkProblem comfort;
   comfort.free_joints = free_;
   std::mt19937 rng(24);
-  Eigen::VectorXd q2 = testing::perturb(*model_, home_, free_, rng, 0.3, 0.0);
+  Eigen::VectorXd q2 = conformance::perturbed(*model_, home_, free_, rng, 0.3, 0.0);
   const IkResult rc = solver_->solve(comfort, q2);
   EXPECT_TRUE(rc.converged());
   EXPECT_LT(rc.objective, 1e-4);
@@ -240,12 +239,12 @@ TEST_F(GradientIkSolve, ComfortMovesTheFreeJointsTowardNeutral) {
   // Same target, far from neutral vs. the solution: the secondary objective
   // ends no higher than where a pure target solve would leave it.
   const IkProblem p = reachFromHome({200.0, -50.0, 150.0}, FrameTarget::Orientation::kNone);
-  GradientIkOptions no_comfort;
+  Options no_comfort;
   no_comfort.null_space_gain = 0.0;
   GradientIk plain(model_, no_comfort);
   std::mt19937 rng(25);
   for (int i = 0; i < 10; ++i) {
-    const Eigen::VectorXd start = testing::perturb(*model_, home_, free_, rng, 0.3, 0.0);
+    const Eigen::VectorXd start = conformance::perturbed(*model_, home_, free_, rng, 0.3, 0.0);
     Eigen::VectorXd q_plain = start, q_comfort = start;
     const IkResult rp = plain.solve(p, q_plain);
     const IkResult rc = solver_->solve(p, q_comfort);
@@ -255,4 +254,4 @@ TEST_F(GradientIkSolve, ComfortMovesTheFreeJointsTowardNeutral) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_gradient
