@@ -2,7 +2,7 @@
 # `model: default` in a study gives the same model; a file like this one lets
 # a study change it: another stature, other joint limits, neutral values or
 # comfort weights. The model itself is built in
-# framework/src/manikin/default_manikin.cpp from ANSUR II, Garrett 1970,
+# framework/model/src/manikin/default_manikin.cpp from ANSUR II, Garrett 1970,
 # de Leva 1996, Drillis and Contini 1966 and the AAOS ranges of motion.
 #
 # 46 joints: the root (RootTranslationX/Y/Z in mm, RootRotationZ/Y/X), the

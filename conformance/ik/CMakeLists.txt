@@ -15,7 +15,7 @@ add_library(narrowgap::conformance_ik_cases ALIAS narrowgap_conformance_ik_cases
 target_include_directories(narrowgap_conformance_ik_cases PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/narrowgap_conformance_ik>)
-target_link_libraries(narrowgap_conformance_ik_cases PUBLIC narrowgap::framework)
+target_link_libraries(narrowgap_conformance_ik_cases PUBLIC narrowgap::interfaces)
 narrowgap_project_target(narrowgap_conformance_ik_cases)
 set_target_properties(narrowgap_conformance_ik_cases PROPERTIES EXPORT_NAME conformance_ik_cases)
 

@@ -1,5 +1,5 @@
 # End-to-end tests of the `narrowgap` executable: exit statuses and messages.
-# The fixture plugins of tests/framework/plugin stand in for a third-party
+# The fixture plugins of tests/framework/app/plugin stand in for a third-party
 # plugin folder given through NARROWGAP_PLUGIN_PATH.
 get_property(fixture_dirs GLOBAL PROPERTY NARROWGAP_TEST_PLUGIN_DIRS)
 get_property(fixture_targets GLOBAL PROPERTY NARROWGAP_TEST_PLUGIN_TARGETS)

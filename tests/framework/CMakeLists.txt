@@ -1,6 +1,4 @@
-add_subdirectory(manikin)
-add_subdirectory(scene)
-add_subdirectory(study)
-add_subdirectory(plugin)
-add_subdirectory(planner)
-add_subdirectory(report)
+# One folder per layer of framework/, as the code (docs/architecture.md).
+add_subdirectory(model)
+add_subdirectory(insertion)
+add_subdirectory(app)

@@ -10,7 +10,7 @@ The studies are generated so that the numbers in each file's argument (the
 comment block at its top) are the numbers of its obstacles. To change a case,
 change it here and rerun; never to make a planner pass (docs/studies.md, "The
 test set"). Hand dimensions are the built-in manikin's at stature 1755 mm
-(framework/src/manikin/default_manikin.cpp, buildHand and buildArm, with
+(framework/model/src/manikin/default_manikin.cpp, buildHand and buildArm, with
 anthropometry.h); the cross-sections quoted were computed from those capsules.
 """
 

@@ -22,7 +22,7 @@
 
 namespace narrowgap {
 
-struct ManikinModel;  // framework/include/narrowgap/manikin/model.h
+struct ManikinModel;  // framework/model/include/narrowgap/manikin/model.h
 class CollisionWorld;
 
 struct IkCapabilities {

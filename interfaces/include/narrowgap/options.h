@@ -2,7 +2,9 @@
 // the study file, as scalar strings with typed accessors.
 //
 // A plugin reads every option it knows through get() (or getInRange(),
-// getChoice()), then calls rejectUnknown(): every key read is recorded, in the
+// getChoice()), then calls rejectUnknown() (docs/plugins.md, "The plugin
+// template", shows the one table of keys, fields and ranges that serves both
+// the reading and the Options struct's validate()): every key read is recorded, in the
 // order read, so the keys a plugin accepts are written once, where they are
 // read, and listed from there when a study names one it does not. Any problem
 // throws OptionsError naming the key, what was
@@ -63,11 +65,15 @@ class PluginOptions {
   template <typename T>
   T getInRange(const std::string& key, const T& fallback, const T& lo, const T& hi) const {
     const T v = get<T>(key, fallback);
-    if (v < lo || v > hi) {
-      fail(key, "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                    values_.at(key).text);
-    }
+    if (v < lo || v > hi) fail(key, rangeMessage(lo, hi, values_.at(key).text));
     return v;
+  }
+
+  // "expected a value in [lo, hi], got <got>": getInRange's words, for
+  // checkOptionRange too.
+  template <typename T>
+  static std::string rangeMessage(const T& lo, const T& hi, const std::string& got) {
+    return "expected a value in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + got;
   }
 
   // A read whose value must be one of `choices`.
@@ -88,6 +94,19 @@ class PluginOptions {
   // The same, listing `known` in the message instead (plugins written before
   // the reads were recorded).
   void rejectUnknown(const std::vector<std::string>& known) const { rejectUnread(known); }
+
+  // Runs `check` (an Options struct's validate()) and gives an OptionsError
+  // it throws without a place the place where its key was written.
+  template <typename Check>
+  void checkAt(Check&& check) const {
+    try {
+      check();
+    } catch (const OptionsError& e) {
+      const auto it = values_.find(e.key());
+      if (!e.location().empty() || it == values_.end()) throw;
+      throw OptionsError(e.key(), it->second.where, e.what());
+    }
+  }
 
   // The keys get() was asked for so far, in the order first asked.
   const std::vector<std::string>& keysRead() const { return asked_; }
@@ -131,5 +150,14 @@ class PluginOptions {
   std::map<std::string, Value> values_;
   mutable std::vector<std::string> asked_;
 };
+
+// For an Options struct built in code rather than read (its validate()):
+// throws OptionsError for `key`, with no location, when `value` is outside
+// [lo, hi] (NaN included), in getInRange's words.
+template <typename T>
+void checkOptionRange(const std::string& key, const T& value, const T& lo, const T& hi) {
+  if (value >= lo && value <= hi) return;
+  throw OptionsError(key, {}, key + ": " + PluginOptions::rangeMessage(lo, hi, std::to_string(value)));
+}
 
 }  // namespace narrowgap

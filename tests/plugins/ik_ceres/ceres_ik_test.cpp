@@ -10,7 +10,7 @@
 #include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/ik_test_manikin.h"
 
-namespace narrowgap {
+namespace narrowgap::ik_ceres {
 namespace {
 
 IkSetup smallSetup() {
@@ -47,7 +47,7 @@ IkProblem armReach(const ManikinModel& m, const Eigen::Vector3d& offset) {
 
 TEST(CeresIkOptions, UnknownOptionIsRejectedWithItsKeyAndPlace) {
   PluginOptions o;
-  o.set("max_iteration", "5", "study.yaml:12");
+  o.set("max_iteration", "5", {"study.yaml", 12});
   try {
     CeresIk solver(smallSetup(), o);
     FAIL() << "an unknown option was accepted";
@@ -221,4 +221,4 @@ TEST(CeresIk, CapabilitiesAreAllOn) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::ik_ceres

@@ -1,7 +1,7 @@
 // A plugin that misbehaved while the host was using it.
 //
 // The host hands out every backend instance behind a thin checking wrapper
-// (framework/src/plugin/checked_backends.h): an exception thrown by a plugin,
+// (framework/app/src/plugin/checked_backends.h): an exception thrown by a plugin,
 // a NaN or a result outside the interface's contract (an index out of range, a
 // non-finite joint value or waypoint) becomes this error, naming the plugin:
 //

@@ -22,7 +22,7 @@
 // version fields. Libraries stay loaded for the life of the process, so
 // instances never outlive their code.
 //
-// Instances come behind checking wrappers (framework/src/plugin/checked_backends.h):
+// Instances come behind checking wrappers (framework/app/src/plugin/checked_backends.h):
 // an exception or a non-finite result from a plugin becomes PluginError,
 // "plugin NAME failed: ..." (narrowgap/plugin/plugin_error.h).
 //

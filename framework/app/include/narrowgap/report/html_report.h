@@ -1,6 +1,6 @@
 // report.html and comparison.html: one self-contained page each (three.js,
 // the page's scripts and its data inlined), which opens from disk with no
-// network. The pages' sources are framework/src/report/assets/.
+// network. The pages' sources are framework/app/src/report/assets/.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>

@@ -1,6 +1,6 @@
 // The result folder of a run (the contract of STUDY_FORMAT.md): result.json,
 // trajectory.csv, study.effective.yaml, and for people report.html and
-// result.glb (framework/src/report), with its marker .narrowgap-result. Put on
+// result.glb (framework/app/src/report), with its marker .narrowgap-result. Put on
 // disk by writeOutputFiles (output_folder.h): only where narrowgap may write,
 // whole or not at all, removing nothing it did not write.
 #pragma once

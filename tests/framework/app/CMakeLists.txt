@@ -1,0 +1,5 @@
+add_subdirectory(study)
+add_subdirectory(manikin)
+add_subdirectory(plugin)
+add_subdirectory(run)
+add_subdirectory(report)

@@ -1,0 +1,2 @@
+add_subdirectory(manikin)
+add_subdirectory(scene)
