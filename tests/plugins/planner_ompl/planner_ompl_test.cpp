@@ -27,7 +27,7 @@ PlannerFactory factory() { return conformance::plannerFactoryFromPlugin(NARROWGA
 
 std::unique_ptr<PathPlanner> makePlanner(const std::map<std::string, std::string>& values = {}) {
   PluginOptions options;
-  for (const auto& [key, value] : values) options.set(key, value, "study.yaml:12");
+  for (const auto& [key, value] : values) options.set(key, value, {"study.yaml", 12});
   return factory()(PlannerSetup{}, options);
 }
 
