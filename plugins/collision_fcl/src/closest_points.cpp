@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-namespace narrowgap::fcl_backend {
+namespace narrowgap::collision_fcl {
 namespace {
 
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
@@ -199,4 +199,4 @@ SurfacePoint sphereSdf(const Vec3& p, double r) {
   return out;
 }
 
-}  // namespace narrowgap::fcl_backend
+}  // namespace narrowgap::collision_fcl

@@ -13,7 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace narrowgap::fcl_backend {
+namespace narrowgap::collision_fcl {
 
 using Vec3 = Eigen::Vector3d;
 
@@ -132,4 +132,4 @@ double minimizeAlongSegment(const Vec3& a, const Vec3& b, const Sdf& sdf) {
   return best_t;
 }
 
-}  // namespace narrowgap::fcl_backend
+}  // namespace narrowgap::collision_fcl

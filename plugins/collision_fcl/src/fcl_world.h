@@ -28,9 +28,11 @@
 // penetration depth when that point is an axis end or the obstacle is locally
 // flat there, and a lower bound when the axis passes right through.
 //
-// Options: `broadphase` (bool, default true): cull obstacles with a box tree;
-// false tests every obstacle exactly (a reference). `solid_meshes` (bool,
-// default true): closed meshes are solids; false treats every mesh as a surface.
+// Options: see options.h. The checks of the geometry and of every argument,
+// and the loops over the body shapes and self pairs, are CollisionBackend's;
+// this class computes the distances. Where: fcl_world.cpp (poses, obstacle
+// queries), fcl_box.cpp (box body shapes through FCL), fcl_self.cpp (self
+// pairs), fcl_model.cpp (the shared model), axis_distances.h (closed forms).
 #pragma once
 
 #include <fcl/narrowphase/collision_object.h>
@@ -38,67 +40,30 @@
 #include <memory>
 #include <vector>
 
-#include "mesh_obstacle.h"
-#include "narrowgap/collision_world.h"
+#include "fcl_model.h"
+#include "narrowgap/collision_backend.h"
 #include "narrowgap/options.h"
-#include "obstacle_tree.h"
+#include "options.h"
 
-namespace narrowgap::fcl_backend {
+namespace narrowgap::collision_fcl {
 
-// One obstacle, immutable, in world coordinates where useful.
-struct ObstacleModel {
-  ShapeType type = ShapeType::kSphere;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d X_OW = Eigen::Isometry3d::Identity();
-  Vec3 half_mm = Vec3::Zero();  // box half extents
-  double radius_mm = 0.0;       // sphere, cylinder, capsule
-  double half_length_mm = 0.0;  // cylinder, capsule
-  Vec3 p_W_a = Vec3::Zero();    // capsule axis ends (sphere: both the centre)
-  Vec3 p_W_b = Vec3::Zero();
-  std::shared_ptr<const MeshObstacle> mesh;
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  Aabb box_W;
-};
-
-// One body shape, immutable.
-struct BodyShapeModel {
-  ShapeType type = ShapeType::kSphere;
-  double radius_mm = 0.0;
-  double half_length_mm = 0.0;
-  Vec3 half_mm = Vec3::Zero();
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-};
-
-// What clones share.
-struct WorldModel {
-  std::vector<ObstacleModel> obstacles;
-  std::vector<BodyShapeModel> shapes;
-  std::vector<std::pair<int, int>> self_pairs;
-  // The self pairs by shapes: those naming shapes {a, b}, a < b, are
-  // self_pair_ids[pair_begin[a * n + b] .. pair_begin[a * n + b + 1]).
-  std::vector<int> pair_begin;
-  std::vector<int> self_pair_ids;
-  ObstacleTree tree;
-  bool broadphase = true;
-  bool solid_meshes = true;
-};
-
-class FclWorld final : public CollisionWorld {
+class FclWorld final : public CollisionBackend {
  public:
   FclWorld(const CollisionSetup& setup, const PluginOptions& options);
+  FclWorld(const CollisionSetup& setup, const Options& options);
 
-  CollisionCapabilities capabilities() const override;
-  std::unique_ptr<CollisionWorld> clone() const override;
-  void setBodyPoses(std::span<const Eigen::Isometry3d> X_WS) override;
-  void bodyDistances(const DistanceQuery& query, std::vector<ShapeDistance>& out) override;
-  ShapeDistance minBodyDistance(const DistanceQuery& query) override;
-  void selfDistances(double max_distance_mm, std::vector<ShapeDistance>& out) override;
-  bool segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) override;
-  double sphereDistance(const Eigen::Vector3d& center_W, double radius_mm, int* obstacle = nullptr) override;
-  bool sphereFree(const Eigen::Vector3d& center_W, double radius_mm) override;
+ protected:
+  std::unique_ptr<CollisionBackend> cloneBackend() const override;
+  void moveBodyShapes(std::span<const Eigen::Isometry3d> X_WS) override;
+  bool nearestObstacle(int shape, double limit, ShapeDistance* out) override;
+  void selfPairCandidates(double max_distance_mm, std::vector<int>& pairs) override;
+  bool selfPairDistance(int pair, double max_distance_mm, ShapeDistance* out) override;
+  bool segmentTouches(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) override;
+  ShapeDistance sphereNearest(const Eigen::Vector3d& center_W, double radius_mm) override;
+  bool sphereTouchesNothing(const Eigen::Vector3d& center_W, double radius_mm) override;
 
  private:
-  explicit FclWorld(std::shared_ptr<const WorldModel> model);
+  FclWorld(const FclWorld& other);  // clones: share the model, copy the poses
   void makeObjects();
 
   // The body shape's current pose and derived data.
@@ -109,22 +74,21 @@ class FclWorld final : public CollisionWorld {
     Aabb box_W;
   };
 
-  // Nearest obstacle of one shape if nearer than `limit` (which it lowers).
-  bool nearestObstacle(int shape, double& limit, ShapeDistance* out);
   // Signed distance of body shape `shape` to obstacle `obstacle` if < limit.
   bool shapeObstacle(int shape, int obstacle, double limit, ShapeDistance* out);
   bool axisObstacle(const Vec3& a, const Vec3& b, double radius, int obstacle, double limit, ShapeDistance* out) const;
   bool boxObstacle(int shape, int obstacle, double limit, ShapeDistance* out);
   bool boxMesh(int shape, int obstacle, double limit, ShapeDistance* out);
+  // Overlapping box and mesh: the deepest box corner inside a solid mesh or
+  // mesh vertex inside the box, starting from the nearest surface point.
+  void boxMeshOverlap(int shape, int obstacle, const MeshNearest* near, ShapeDistance* out) const;
   bool fclConvexPair(const fcl::CollisionObjectd& body, const fcl::CollisionObjectd& other, ShapeDistance* out) const;
-  // Self pair `pair` (an index of WorldModel::self_pairs) if nearer than max_distance_mm.
-  bool selfPair(int pair, double max_distance_mm, ShapeDistance* out);
   // Visits obstacles near a box in world coordinates, every one without the broad phase.
   template <typename Visit>
   void forObstacles(const Aabb& box, double& limit, const Visit& visit) const;
   // FCL's object of a body shape at its current pose. Only box pairs and
-  // meshes go through FCL, so setBodyPoses() marks the objects stale and they
-  // take the pose (and recompute FCL's bounding box) on first use.
+  // meshes go through FCL, so moveBodyShapes() marks the objects stale and
+  // they take the pose (and recompute FCL's bounding box) on first use.
   fcl::CollisionObjectd& bodyObject(int shape);
 
   std::shared_ptr<const WorldModel> model_;
@@ -132,11 +96,10 @@ class FclWorld final : public CollisionWorld {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> body_objects_;
   std::vector<char> body_object_stale_;  // per shape: body_objects_ lags body_
   bool body_boxes_finite_ = true;        // every body_[i].box_W
-  // selfDistances()' sweep: the shapes by their boxes' least x, re-sorted
-  // from the last order each call, and the pairs whose boxes come near.
+  // The self-pair sweep: the shapes by their boxes' least coordinate,
+  // re-sorted from the last order each call.
   std::vector<int> sweep_order_;
-  std::vector<int> near_pairs_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacle_objects_;
 };
 
-}  // namespace narrowgap::fcl_backend
+}  // namespace narrowgap::collision_fcl

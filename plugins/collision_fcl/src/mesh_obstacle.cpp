@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-namespace narrowgap::fcl_backend {
+namespace narrowgap::collision_fcl {
 namespace {
 
 constexpr double kTouch_mm = 1e-9;  // bounding volumes this near a query are visited for crossings
@@ -392,4 +392,4 @@ bool MeshObstacle::axisDistance(const Vec3& a, const Vec3& b, double limit, bool
   return true;
 }
 
-}  // namespace narrowgap::fcl_backend
+}  // namespace narrowgap::collision_fcl

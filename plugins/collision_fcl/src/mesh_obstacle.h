@@ -27,7 +27,7 @@
 #include "closest_points.h"
 #include "narrowgap/geometry.h"
 
-namespace narrowgap::fcl_backend {
+namespace narrowgap::collision_fcl {
 
 using MeshModel = fcl::BVHModel<fcl::OBBRSSd>;
 
@@ -115,4 +115,4 @@ class MeshObstacle {
   bool oriented_ = false;
 };
 
-}  // namespace narrowgap::fcl_backend
+}  // namespace narrowgap::collision_fcl

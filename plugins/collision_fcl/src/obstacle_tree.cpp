@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace narrowgap::fcl_backend {
+namespace narrowgap::collision_fcl {
 
 ObstacleTree::ObstacleTree(const std::vector<Aabb>& boxes) {
   if (boxes.empty()) return;
@@ -40,4 +40,4 @@ int ObstacleTree::build(const std::vector<Aabb>& boxes, std::vector<int>& ids, i
   return id;
 }
 
-}  // namespace narrowgap::fcl_backend
+}  // namespace narrowgap::collision_fcl

@@ -10,7 +10,7 @@
 
 #include "narrowgap/geometry.h"
 
-namespace narrowgap::fcl_backend {
+namespace narrowgap::collision_fcl {
 
 // Distance between two boxes (0 when they overlap), mm.
 inline double aabbDistanceSq(const Aabb& a, const Aabb& b) {
@@ -68,4 +68,4 @@ class ObstacleTree {
   std::vector<Node> nodes_;
 };
 
-}  // namespace narrowgap::fcl_backend
+}  // namespace narrowgap::collision_fcl

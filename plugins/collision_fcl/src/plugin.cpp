@@ -2,4 +2,4 @@
 #include "fcl_world.h"
 #include "narrowgap/plugin.h"
 
-NARROWGAP_REGISTER_COLLISION_PLUGIN("fcl", "0.1.0", "FCL 0.7 with libccd", narrowgap::fcl_backend::FclWorld)
+NARROWGAP_REGISTER_COLLISION_PLUGIN("fcl", "0.1.0", "FCL 0.7 with libccd", narrowgap::collision_fcl::FclWorld)

@@ -1,0 +1,128 @@
+#include "fcl_model.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+
+#include <map>
+
+#include "axis_distances.h"
+
+namespace narrowgap::collision_fcl {
+namespace {
+
+// Meshes shared by several obstacles are built once.
+using MeshCache = std::map<const TriangleMesh*, std::shared_ptr<const MeshObstacle>>;
+
+void placeAxisObstacle(const Shape& shape, ObstacleModel& m) {
+  m.radius_mm = shape.radius_mm;
+  m.half_length_mm = 0.5 * shape.length_mm;
+  m.p_W_a = m.X_WO * Vec3(0.0, 0.0, -m.half_length_mm);
+  m.p_W_b = m.X_WO * Vec3(0.0, 0.0, m.half_length_mm);
+  if (shape.type == ShapeType::kCapsule) {
+    m.geometry = std::make_shared<fcl::Capsuled>(shape.radius_mm, shape.length_mm);
+    m.box_W = boxAround(m.p_W_a, m.p_W_b, m.radius_mm);
+    return;
+  }
+  m.geometry = std::make_shared<fcl::Cylinderd>(shape.radius_mm, shape.length_mm);
+  // A disc of radius r across the axis reaches r * sqrt(1 - axis_k^2) along world axis k.
+  const Vec3 axis = m.X_WO.linear().col(2);
+  const Vec3 reach = m.radius_mm * (Vec3::Ones() - axis.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
+  m.box_W.min_mm = m.p_W_a.cwiseMin(m.p_W_b) - reach;
+  m.box_W.max_mm = m.p_W_a.cwiseMax(m.p_W_b) + reach;
+}
+
+void placeMeshObstacle(const Shape& shape, MeshCache& meshes, ObstacleModel& m) {
+  auto& shared = meshes[shape.mesh.get()];
+  if (!shared) shared = std::make_shared<MeshObstacle>(*shape.mesh);
+  m.mesh = shared;
+  m.geometry = shared->model();
+  m.box_W.min_mm = m.box_W.max_mm = m.X_WO * shape.mesh->vertices_mm.front();
+  for (const auto& v : shape.mesh->vertices_mm) {
+    const Vec3 p = m.X_WO * v;
+    m.box_W.min_mm = m.box_W.min_mm.cwiseMin(p);
+    m.box_W.max_mm = m.box_W.max_mm.cwiseMax(p);
+  }
+}
+
+ObstacleModel obstacleModel(const Obstacle& obstacle, MeshCache& meshes) {
+  const Shape& shape = obstacle.shape;
+  ObstacleModel m;
+  m.type = shape.type;
+  m.X_WO = obstacle.X_WO;
+  m.X_OW = obstacle.X_WO.inverse();
+  switch (shape.type) {
+    case ShapeType::kBox:
+      m.half_mm = 0.5 * shape.size_mm;
+      m.geometry = std::make_shared<fcl::Boxd>(shape.size_mm);
+      m.box_W = orientedBoxAabb(m.X_WO, m.half_mm);
+      break;
+    case ShapeType::kSphere:
+      m.radius_mm = shape.radius_mm;
+      m.p_W_a = m.p_W_b = m.X_WO.translation();
+      m.geometry = std::make_shared<fcl::Sphered>(shape.radius_mm);
+      m.box_W = boxAround(m.p_W_a, m.p_W_b, m.radius_mm);
+      break;
+    case ShapeType::kCylinder:
+    case ShapeType::kCapsule: placeAxisObstacle(shape, m); break;
+    case ShapeType::kMesh: placeMeshObstacle(shape, meshes, m); break;
+  }
+  return m;
+}
+
+BodyShapeModel bodyShapeModel(const Shape& shape) {
+  BodyShapeModel m;
+  m.type = shape.type;
+  switch (shape.type) {
+    case ShapeType::kSphere:
+      m.radius_mm = shape.radius_mm;
+      m.geometry = std::make_shared<fcl::Sphered>(shape.radius_mm);
+      break;
+    case ShapeType::kCapsule:
+      m.radius_mm = shape.radius_mm;
+      m.half_length_mm = 0.5 * shape.length_mm;
+      m.geometry = std::make_shared<fcl::Capsuled>(shape.radius_mm, shape.length_mm);
+      break;
+    default:  // a box: CollisionBackend admits no other body shape
+      m.half_mm = 0.5 * shape.size_mm;
+      m.geometry = std::make_shared<fcl::Boxd>(shape.size_mm);
+      break;
+  }
+  return m;
+}
+
+// WorldModel::pair_begin and self_pair_ids: the self pairs bucketed by shape pair.
+void indexSelfPairs(WorldModel& model) {
+  const int n = static_cast<int>(model.shapes.size());
+  model.pair_begin.assign(static_cast<std::size_t>(n) * n + 1, 0);
+  for (const auto& [i, j] : model.self_pairs) ++model.pair_begin[shapePairKey(i, j, n) + 1];
+  for (std::size_t k = 1; k < model.pair_begin.size(); ++k) model.pair_begin[k] += model.pair_begin[k - 1];
+  model.self_pair_ids.resize(model.self_pairs.size());
+  std::vector<int> fill(model.pair_begin.begin(), model.pair_begin.end() - 1);
+  for (int p = 0; p < static_cast<int>(model.self_pairs.size()); ++p) {
+    const auto& [i, j] = model.self_pairs[p];
+    model.self_pair_ids[fill[shapePairKey(i, j, n)]++] = p;
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const Options& options) {
+  auto model = std::make_shared<WorldModel>();
+  model->broadphase = options.broadphase;
+  model->solid_meshes = options.solid_meshes;
+  MeshCache meshes;
+  std::vector<Aabb> boxes;
+  for (const Obstacle& obstacle : setup.scene->obstacles) {
+    model->obstacles.push_back(obstacleModel(obstacle, meshes));
+    boxes.push_back(model->obstacles.back().box_W);
+  }
+  for (const BodyShape& shape : setup.body->shapes) model->shapes.push_back(bodyShapeModel(shape.shape));
+  model->self_pairs = setup.body->self_pairs;
+  indexSelfPairs(*model);
+  model->tree = ObstacleTree(boxes);
+  return model;
+}
+
+}  // namespace narrowgap::collision_fcl
