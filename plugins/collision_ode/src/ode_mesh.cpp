@@ -8,7 +8,7 @@
 
 #include "ode_runtime.h"
 
-namespace narrowgap::ode_backend {
+namespace narrowgap::collision_ode {
 
 OdeMesh::OdeMesh(const TriangleMesh& mesh) {
   const std::string what = mesh.source.empty() ? std::string("mesh") : "mesh " + mesh.source;
@@ -60,4 +60,4 @@ OdeMesh::~OdeMesh() {
   if (two_sided_) dGeomTriMeshDataDestroy(two_sided_);
 }
 
-}  // namespace narrowgap::ode_backend
+}  // namespace narrowgap::collision_ode

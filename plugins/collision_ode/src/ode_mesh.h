@@ -17,7 +17,7 @@
 
 #include "narrowgap/geometry.h"
 
-namespace narrowgap::ode_backend {
+namespace narrowgap::collision_ode {
 
 class OdeMesh {
  public:
@@ -49,4 +49,4 @@ class OdeMesh {
   double diagonal_ = 0.0;
 };
 
-}  // namespace narrowgap::ode_backend
+}  // namespace narrowgap::collision_ode

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace narrowgap::ode_backend {
+namespace narrowgap::collision_ode {
 namespace {
 
 std::string format(int errnum, const char* msg, va_list ap) {
@@ -51,4 +51,4 @@ std::mutex& meshLock() {
   return lock;
 }
 
-}  // namespace narrowgap::ode_backend
+}  // namespace narrowgap::collision_ode

@@ -19,7 +19,7 @@
 
 #include <mutex>
 
-namespace narrowgap::ode_backend {
+namespace narrowgap::collision_ode {
 
 class OdeThread {
  public:
@@ -30,4 +30,4 @@ class OdeThread {
 // The lock around ODE's process-wide trimesh collider state.
 std::mutex& meshLock();
 
-}  // namespace narrowgap::ode_backend
+}  // namespace narrowgap::collision_ode

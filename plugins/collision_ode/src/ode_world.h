@@ -56,11 +56,12 @@
 // serialised on one process-wide lock (Debian's ODE has no thread-safe
 // trimesh collision), primitive collisions run in parallel.
 //
-// Options: `broadphase` (bool, default true): cull obstacles with an ODE hash
-// space; false tests every obstacle (a reference). `solid_meshes` (bool,
-// default true): closed meshes are solids; false treats every mesh as a
-// surface. `margin_mm` (number in (0, 1e6], default 50): the first inflation
-// of an unbounded query.
+// Options: see options.h. The checks of the geometry and of every argument
+// (ODE asserts on non-finite input, so it is refused), and the loops over the
+// body shapes and self pairs, are CollisionBackend's; this class computes the
+// distances. Where: ode_world.cpp (geoms, poses, broad phase, segments and
+// spheres), ode_distances.cpp (a probe against an obstacle, self pairs),
+// ode_contacts.cpp (ODE's contacts turned into distances).
 #pragma once
 
 #include <ode/ode.h>
@@ -69,13 +70,13 @@
 #include <memory>
 #include <vector>
 
-#include "narrowgap/collision_world.h"
+#include "narrowgap/collision_backend.h"
 #include "narrowgap/options.h"
+#include "ode_contacts.h"
 #include "ode_mesh.h"
+#include "options.h"
 
-namespace narrowgap::ode_backend {
-
-using Vec3 = Eigen::Vector3d;
+namespace narrowgap::collision_ode {
 
 // One obstacle, immutable.
 struct ObstacleModel {
@@ -101,30 +102,27 @@ struct BodyShapeModel {
 struct WorldModel {
   std::vector<ObstacleModel> obstacles;
   std::vector<BodyShapeModel> shapes;
-  std::vector<std::pair<int, int>> self_pairs;
-  bool broadphase = true;
-  bool solid_meshes = true;
-  double margin_mm = 50.0;
+  Options options;
   bool has_meshes = false;
 };
 
-class OdeWorld final : public CollisionWorld {
+class OdeWorld final : public CollisionBackend {
  public:
   OdeWorld(const CollisionSetup& setup, const PluginOptions& options);
+  OdeWorld(const CollisionSetup& setup, const Options& options);
   ~OdeWorld() override;
 
-  CollisionCapabilities capabilities() const override;
-  std::unique_ptr<CollisionWorld> clone() const override;
-  void setBodyPoses(std::span<const Eigen::Isometry3d> X_WS) override;
-  void bodyDistances(const DistanceQuery& query, std::vector<ShapeDistance>& out) override;
-  ShapeDistance minBodyDistance(const DistanceQuery& query) override;
-  void selfDistances(double max_distance_mm, std::vector<ShapeDistance>& out) override;
-  bool segmentHits(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) override;
-  double sphereDistance(const Eigen::Vector3d& center_W, double radius_mm, int* obstacle = nullptr) override;
-  bool sphereFree(const Eigen::Vector3d& center_W, double radius_mm) override;
+ protected:
+  std::unique_ptr<CollisionBackend> cloneBackend() const override;
+  void moveBodyShapes(std::span<const Eigen::Isometry3d> X_WS) override;
+  bool nearestObstacle(int shape, double limit, ShapeDistance* out) override;
+  bool selfPairDistance(int pair, double max_distance_mm, ShapeDistance* out) override;
+  bool segmentTouches(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) override;
+  ShapeDistance sphereNearest(const Eigen::Vector3d& center_W, double radius_mm) override;
+  bool sphereTouchesNothing(const Eigen::Vector3d& center_W, double radius_mm) override;
 
  private:
-  explicit OdeWorld(std::shared_ptr<const WorldModel> model);
+  OdeWorld(const OdeWorld& other);  // clones: share the model, own their geoms
   void makeGeoms();
 
   // A query shape: a swept sphere (segment [a, b], radius r) or a box.
@@ -139,7 +137,7 @@ class OdeWorld final : public CollisionWorld {
   Probe bodyProbe(int shape) const;
 
   // The nearest obstacle of a probe if its signed distance is <= limit.
-  bool nearestObstacle(const Probe& probe, double limit, ShapeDistance* out);
+  bool nearestToProbe(const Probe& probe, double limit, ShapeDistance* out);
   // Signed distance of a probe to one obstacle if it is < m (the margin).
   bool probeObstacle(const Probe& probe, int obstacle, double m, ShapeDistance* out);
   bool roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
@@ -175,4 +173,4 @@ class OdeWorld final : public CollisionWorld {
   unsigned stamp_now_ = 0;
 };
 
-}  // namespace narrowgap::ode_backend
+}  // namespace narrowgap::collision_ode

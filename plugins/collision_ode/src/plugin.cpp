@@ -3,4 +3,4 @@
 #include "ode_world.h"
 
 NARROWGAP_REGISTER_COLLISION_PLUGIN("ode", "0.1.0", "ODE 0.16 contacts on inflated swept spheres",
-                                    narrowgap::ode_backend::OdeWorld)
+                                    narrowgap::collision_ode::OdeWorld)
