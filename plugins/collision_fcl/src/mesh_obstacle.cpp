@@ -296,42 +296,45 @@ double MeshObstacle::depth(const Vec3& p, MeshNearest* nearest_out) const {
   return nearest_out->distance;
 }
 
+void MeshObstacle::deepestInside(std::span<const Vec3> candidates, AxisDistance* out) const {
+  double best = -1.0;
+  MeshNearest best_near;
+  for (const auto& p : candidates) {
+    MeshNearest n;
+    const double d = depth(p, &n);
+    if (d > best) {
+      best = d;
+      best_near = n;
+    }
+  }
+  out->phi = -best;
+  out->p_axis = best_near.p_query;
+  out->q = best_near.p_surface;
+  out->n = best > 0.0 ? Vec3((out->q - out->p_axis) / best) : pseudoNormal(best_near.triangle, out->p_axis);
+}
+
+void MeshObstacle::touchingAt(const MeshNearest& near, AxisDistance* out) const {
+  out->phi = 0.0;
+  out->p_axis = near.p_query;
+  out->q = near.p_surface;
+  out->n = pseudoNormal(near.triangle, near.p_query);
+}
+
 bool MeshObstacle::axisDistance(const Vec3& a, const Vec3& b, double limit, bool solid, AxisDistance* out) const {
   const bool solid_here = solid && closed_;
-  const bool is_point = a == b;
-
-  // The deepest of some candidate points known to be inside.
-  auto deepest = [&](std::initializer_list<Vec3> candidates, const std::vector<Vec3>& more) {
-    double best = -1.0;
-    MeshNearest best_near;
-    auto consider = [&](const Vec3& p) {
-      MeshNearest n;
-      const double d = depth(p, &n);
-      if (d > best) {
-        best = d;
-        best_near = n;
-      }
-    };
-    for (const auto& p : candidates) consider(p);
-    for (const auto& p : more) consider(p);
-    out->phi = -best;
-    out->p_axis = best_near.p_query;
-    out->q = best_near.p_surface;
-    out->n = best > 0.0 ? Vec3((out->q - out->p_axis) / best) : pseudoNormal(best_near.triangle, out->p_axis);
-  };
-
+  const Vec3 ends[2] = {a, b};
   MeshNearest near;
   const bool found = nearest(a, b, limit, &near);
   if (!found) {
     // Nothing within the limit; only a solid can still hold the axis inside.
     // An axis that crosses nothing is wholly on the side of its end a.
     if (!solid_here || !contains(a)) return false;
-    deepest({a, b}, {});
+    deepestInside(ends, out);
     return true;
   }
   if (near.distance > 0.0) {
     if (solid_here && insideNear(near)) {
-      deepest({a, b}, {});
+      deepestInside(ends, out);
       return true;
     }
     out->phi = near.distance;
@@ -340,20 +343,19 @@ bool MeshObstacle::axisDistance(const Vec3& a, const Vec3& b, double limit, bool
     out->n = (near.p_query - near.p_surface) / near.distance;
     return true;
   }
-
   // The axis touches or crosses the surface.
-  auto touching = [&] {
-    out->phi = 0.0;
-    out->p_axis = near.p_query;
-    out->q = near.p_surface;
-    out->n = pseudoNormal(near.triangle, near.p_query);
-  };
-  if (is_point) {
-    touching();
-    return true;
+  if (a == b) {
+    touchingAt(near, out);
+  } else {
+    crossingDistance(a, b, near, solid_here, out);
   }
+  return true;
+}
+
+void MeshObstacle::crossingDistance(const Vec3& a, const Vec3& b, const MeshNearest& near, bool solid,
+                                    AxisDistance* out) const {
   const std::vector<double> ts = crossings(a, b);
-  if (solid_here) {
+  if (solid) {
     std::vector<Vec3> inside_points;
     std::vector<double> bounds = {0.0};
     bounds.insert(bounds.end(), ts.begin(), ts.end());
@@ -366,11 +368,11 @@ bool MeshObstacle::axisDistance(const Vec3& a, const Vec3& b, double limit, bool
       if (contains(p)) inside_points.push_back(p);
     }
     if (inside_points.empty()) {
-      touching();
+      touchingAt(near, out);
     } else {
-      deepest({}, inside_points);
+      deepestInside(inside_points, out);
     }
-    return true;
+    return;
   }
   // A surface: the stub past the crossing must be pulled back through it.
   const double length = (b - a).norm();
@@ -384,12 +386,11 @@ bool MeshObstacle::axisDistance(const Vec3& a, const Vec3& b, double limit, bool
     }
   }
   if (stub <= 0.0) {
-    touching();
-    return true;
+    touchingAt(near, out);
+    return;
   }
   out->phi = -stub;
   out->n = (out->q - out->p_axis) / stub;
-  return true;
 }
 
 }  // namespace narrowgap::collision_fcl

@@ -22,6 +22,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "closest_points.h"
@@ -93,6 +94,12 @@ class MeshObstacle {
   const std::vector<Vec3>& vertices() const { return vertices_; }
 
  private:
+  // The axis distance from the deepest of points known to be inside.
+  void deepestInside(std::span<const Vec3> candidates, AxisDistance* out) const;
+  // The axis distance of a point on the surface.
+  void touchingAt(const MeshNearest& near, AxisDistance* out) const;
+  // The axis distance of a segment that touches or crosses the surface.
+  void crossingDistance(const Vec3& a, const Vec3& b, const MeshNearest& near, bool solid, AxisDistance* out) const;
   // Visits every triangle whose bounding volume lies within `limit` of the
   // segment [a, b], nearest first; visit(triangle, limit) may lower limit and
   // returns true to stop.

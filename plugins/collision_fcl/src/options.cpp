@@ -7,8 +7,8 @@ Options parseOptions(const PluginOptions& options) {
   Options o;
   o.broadphase = options.get<bool>("broadphase", defaults.broadphase);
   o.solid_meshes = options.get<bool>("solid_meshes", defaults.solid_meshes);
+  o.validate(options);
   options.rejectUnknown();
-  o.validate();
   return o;
 }
 

@@ -14,9 +14,9 @@ struct Options {
   // treats every mesh as a surface.
   bool solid_meshes = true;
 
-  // Throws OptionsError for values no backend can use (none so far: both
-  // fields are free choices); parseOptions() calls it.
-  void validate() const {}
+  // Throws OptionsError (through options.fail()) for a value out of its
+  // range; parseOptions() calls it. Both fields are free choices so far.
+  void validate(const PluginOptions& /*options*/) const {}
 };
 
 // Reads every key once, refuses keys it did not read.
