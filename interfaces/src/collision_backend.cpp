@@ -59,6 +59,20 @@ std::string bodyShapeProblem(const Shape& shape) {
 
 }  // namespace
 
+void CollisionBackendOptions::read(const PluginOptions& options) {
+  broadphase = options.get<bool>("broadphase", broadphase);
+  solid_meshes = options.get<bool>("solid_meshes", solid_meshes);
+}
+
+CollisionCapabilities CollisionBackendOptions::capabilities(double distance_tolerance_mm,
+                                                            double penetration_tolerance_mm) const {
+  return {.distance_tolerance_mm = distance_tolerance_mm,
+          .penetration_tolerance_mm = penetration_tolerance_mm,
+          .meshes = true,
+          .self_collision = true,
+          .mesh_interior_is_solid = solid_meshes};
+}
+
 void CollisionBackend::validate(const CollisionSetup& setup, const std::string& name, bool finite_inputs) {
   const auto fail = [&](const std::string& message) { throw std::invalid_argument(name + ": " + message); };
   if (!setup.scene || !setup.body) fail("the collision setup has no scene or no body");

@@ -31,6 +31,7 @@
 
 #include "narrowgap/api.h"
 #include "narrowgap/collision_world.h"
+#include "narrowgap/options.h"
 
 namespace narrowgap {
 
@@ -45,6 +46,24 @@ struct CollisionBackendInfo {
   // for backends whose library asserts on them (ODE). Off, they reach the
   // hooks, which must answer (with non-finite distances if need be).
   bool finite_inputs = false;
+};
+
+// The options the backends of this tree share, with the same meaning; a
+// backend's own Options derives from it and adds its keys.
+struct NARROWGAP_EXPORT CollisionBackendOptions {
+  // Cull obstacles with the backend's broad phase; false tests every
+  // obstacle exactly (a reference for the broad phase).
+  bool broadphase = true;
+  // Closed meshes are solids (a shape inside one is penetrating); false
+  // treats every mesh as a surface.
+  bool solid_meshes = true;
+
+  // Reads `broadphase` and `solid_meshes` (defaults as above).
+  void read(const PluginOptions& options);
+  // What a backend with these options declares: meshes and self pairs, the
+  // interior of closed meshes solid as `solid_meshes` says, and the given
+  // tolerances (CollisionCapabilities).
+  CollisionCapabilities capabilities(double distance_tolerance_mm, double penetration_tolerance_mm) const;
 };
 
 class NARROWGAP_EXPORT CollisionBackend : public CollisionWorld {

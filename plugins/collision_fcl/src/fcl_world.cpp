@@ -9,19 +9,12 @@
 namespace narrowgap::collision_fcl {
 namespace {
 
-CollisionCapabilities capabilitiesOf(const Options& options) {
-  CollisionCapabilities c;
-  // Measured by the conformance suite: closed forms agree to rounding, GJK
-  // (box against box, cylinder or mesh) to 1e-6 mm and below.
-  c.distance_tolerance_mm = 1e-6;
-  // On the conformance poses (an axis end or a box corner poking in); see the
-  // header comment for the cases where the depth is only a lower bound.
-  c.penetration_tolerance_mm = 1e-6;
-  c.meshes = true;
-  c.self_collision = true;
-  c.mesh_interior_is_solid = options.solid_meshes;
-  return c;
-}
+// Measured by the conformance suite: closed forms agree to rounding, GJK
+// (box against box, cylinder or mesh) to 1e-6 mm and below.
+constexpr double kDistanceTolerance_mm = 1e-6;
+// On the conformance poses (an axis end or a box corner poking in); see the
+// header comment for the cases where the depth is only a lower bound.
+constexpr double kPenetrationTolerance_mm = 1e-6;
 
 }  // namespace
 
@@ -30,7 +23,9 @@ FclWorld::FclWorld(const CollisionSetup& setup, const PluginOptions& options) : 
 // FCL copes with non-finite poses (their distances are not finite), so they
 // are not refused.
 FclWorld::FclWorld(const CollisionSetup& setup, const Options& options)
-    : CollisionBackend({"fcl", capabilitiesOf(options), /*finite_inputs=*/false}, setup),
+    : CollisionBackend({"fcl", options.capabilities(kDistanceTolerance_mm, kPenetrationTolerance_mm),
+                        /*finite_inputs=*/false},
+                       setup),
       model_(buildModel(setup, options)) {
   makeObjects();
 }

@@ -92,6 +92,7 @@ bool OdeWorld::axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, 
 
 bool OdeWorld::insideMesh(const Vec3& p_W, int obstacle) {
   const ObstacleModel& o = model_->obstacles[obstacle];
+  const Eigen::Isometry3d& X_WO = scene().obstacles[obstacle].X_WO;
   const Vec3 p_M = o.X_OW * p_W;
   if ((p_M.array() < o.mesh->boxMin().array()).any() || (p_M.array() > o.mesh->boxMax().array()).any()) return false;
   // Parity of the crossings of three oblique rays; the majority decides (a ray
@@ -102,7 +103,7 @@ bool OdeWorld::insideMesh(const Vec3& p_W, int obstacle) {
   int odd = 0;
   dContactGeom contacts[kMaxContacts];
   for (const Vec3& dir_M : kDirs) {
-    const Vec3 dir = o.X_WO.linear() * dir_M;
+    const Vec3 dir = X_WO.linear() * dir_M;
     dGeomRaySetLength(ray_, length);
     dGeomRaySet(ray_, p_W.x(), p_W.y(), p_W.z(), dir.x(), dir.y(), dir.z());
     int count = 0;

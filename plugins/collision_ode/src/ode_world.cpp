@@ -15,51 +15,27 @@
 namespace narrowgap::collision_ode {
 namespace {
 
-CollisionCapabilities capabilitiesOf(const Options& options) {
-  CollisionCapabilities c;
-  // Measured by the conformance suite: ODE's primitive closed forms agree to
-  // rounding; against meshes OPCODE keeps the vertices in single precision,
-  // which costs up to about 2e-6 mm at 200 mm from the origin.
-  c.distance_tolerance_mm = 1e-5;
-  // On the conformance poses (an axis end or a box corner poking in); see the
-  // header comment for the cases where the depth is only a lower bound.
-  c.penetration_tolerance_mm = 1e-5;
-  c.meshes = true;
-  c.self_collision = true;
-  c.mesh_interior_is_solid = options.solid_meshes;
-  return c;
-}
+// Measured by the conformance suite: ODE's primitive closed forms agree to
+// rounding; against meshes OPCODE keeps the vertices in single precision,
+// which costs up to about 2e-6 mm at 200 mm from the origin.
+constexpr double kDistanceTolerance_mm = 1e-5;
+// On the conformance poses (an axis end or a box corner poking in); see the
+// header comment for the cases where the depth is only a lower bound.
+constexpr double kPenetrationTolerance_mm = 1e-5;
 
 // Meshes shared by several obstacles are built once.
 using MeshCache = std::map<const TriangleMesh*, std::shared_ptr<const OdeMesh>>;
 
 ObstacleModel obstacleModel(const Obstacle& obstacle, MeshCache& meshes) {
-  const Shape& shape = obstacle.shape;
   ObstacleModel m;
-  m.type = shape.type;
-  m.X_WO = obstacle.X_WO;
+  m.type = obstacle.shape.type;
   m.X_OW = obstacle.X_WO.inverse();
-  m.p_W_inside = m.X_WO.translation();
-  m.size_mm = shape.size_mm;
-  m.radius_mm = shape.radius_mm;
-  m.length_mm = shape.length_mm;
-  if (shape.type == ShapeType::kMesh) {
-    auto& shared = meshes[shape.mesh.get()];
-    if (!shared) shared = std::make_shared<OdeMesh>(*shape.mesh);
+  m.p_W_inside = obstacle.X_WO.translation();
+  if (m.type == ShapeType::kMesh) {
+    auto& shared = meshes[obstacle.shape.mesh.get()];
+    if (!shared) shared = std::make_shared<OdeMesh>(*obstacle.shape.mesh);
     m.mesh = shared;
-    m.p_W_inside = m.X_WO * shared->anyVertex();
-  }
-  return m;
-}
-
-BodyShapeModel bodyShapeModel(const Shape& shape) {
-  BodyShapeModel m;
-  m.type = shape.type;
-  if (shape.type == ShapeType::kBox) {
-    m.half_mm = 0.5 * shape.size_mm;
-  } else {  // a sphere or a capsule: CollisionBackend admits no other body shape
-    m.radius_mm = shape.radius_mm;
-    if (shape.type == ShapeType::kCapsule) m.half_length_mm = 0.5 * shape.length_mm;
+    m.p_W_inside = obstacle.X_WO * shared->anyVertex();
   }
   return m;
 }
@@ -72,7 +48,6 @@ std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const 
     model->obstacles.push_back(obstacleModel(obstacle, meshes));
     model->has_meshes = model->has_meshes || obstacle.shape.type == ShapeType::kMesh;
   }
-  for (const BodyShape& shape : setup.body->shapes) model->shapes.push_back(bodyShapeModel(shape.shape));
   return model;
 }
 
@@ -81,7 +56,9 @@ std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const 
 OdeWorld::OdeWorld(const CollisionSetup& setup, const PluginOptions& options) : OdeWorld(setup, parseOptions(options)) {}
 
 OdeWorld::OdeWorld(const CollisionSetup& setup, const Options& options)
-    : CollisionBackend({"ode", capabilitiesOf(options), /*finite_inputs=*/true}, setup),
+    : CollisionBackend({"ode", options.capabilities(kDistanceTolerance_mm, kPenetrationTolerance_mm),
+                        /*finite_inputs=*/true},
+                       setup),
       model_(buildModel(setup, options)) {
   makeGeoms();
 }
@@ -111,12 +88,14 @@ void OdeWorld::makeGeoms() {
   dSpaceSetCleanup(space_, 1);
   for (std::size_t i = 0; i < model_->obstacles.size(); ++i) {
     const ObstacleModel& o = model_->obstacles[i];
+    const Obstacle& source = scene().obstacles[i];
+    const Shape& s = source.shape;
     std::array<dGeomID, 2> g{nullptr, nullptr};
-    switch (o.type) {
-      case ShapeType::kBox: g[0] = dCreateBox(space_, o.size_mm.x(), o.size_mm.y(), o.size_mm.z()); break;
-      case ShapeType::kSphere: g[0] = dCreateSphere(space_, o.radius_mm); break;
-      case ShapeType::kCapsule: g[0] = dCreateCapsule(space_, o.radius_mm, o.length_mm); break;
-      case ShapeType::kCylinder: g[0] = dCreateCylinder(space_, o.radius_mm, o.length_mm); break;
+    switch (s.type) {
+      case ShapeType::kBox: g[0] = dCreateBox(space_, s.size_mm.x(), s.size_mm.y(), s.size_mm.z()); break;
+      case ShapeType::kSphere: g[0] = dCreateSphere(space_, s.radius_mm); break;
+      case ShapeType::kCapsule: g[0] = dCreateCapsule(space_, s.radius_mm, s.length_mm); break;
+      case ShapeType::kCylinder: g[0] = dCreateCylinder(space_, s.radius_mm, s.length_mm); break;
       case ShapeType::kMesh:
         g[0] = dCreateTriMesh(space_, o.mesh->twoSided(), nullptr, nullptr, nullptr);
         g[1] = dCreateTriMesh(space_, o.mesh->front(), nullptr, nullptr, nullptr);
@@ -124,23 +103,20 @@ void OdeWorld::makeGeoms() {
     }
     for (dGeomID geom : g) {
       if (!geom) continue;
-      setPose(geom, o.X_WO);
+      setPose(geom, source.X_WO);
       dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
     }
     obstacle_geoms_.push_back(g);
   }
-  for (const BodyShapeModel& s : model_->shapes) {
+  for (const BodyShape& body_shape : body().shapes) {
+    const Shape& s = body_shape.shape;
     switch (s.type) {
-      case ShapeType::kBox:
-        body_geoms_.push_back(dCreateBox(nullptr, 2.0 * s.half_mm.x(), 2.0 * s.half_mm.y(), 2.0 * s.half_mm.z()));
-        break;
+      case ShapeType::kBox: body_geoms_.push_back(dCreateBox(nullptr, s.size_mm.x(), s.size_mm.y(), s.size_mm.z())); break;
       case ShapeType::kCapsule:
-        body_geoms_.push_back(s.half_length_mm > 0.0 ? dCreateCapsule(nullptr, s.radius_mm, 2.0 * s.half_length_mm)
-                                                     : dCreateSphere(nullptr, s.radius_mm));
+        body_geoms_.push_back(s.length_mm > 0.0 ? dCreateCapsule(nullptr, s.radius_mm, s.length_mm)
+                                                : dCreateSphere(nullptr, s.radius_mm));
         break;
-      default:
-        body_geoms_.push_back(dCreateSphere(nullptr, s.radius_mm));
-        break;
+      default: body_geoms_.push_back(dCreateSphere(nullptr, s.radius_mm)); break;
     }
   }
   probe_sphere_ = dCreateSphere(nullptr, 1.0);
@@ -152,8 +128,8 @@ void OdeWorld::makeGeoms() {
   dGeomRaySetBackfaceCull(ray_, 0);
   dGeomRaySetClosestHit(ray_, 0);
   stamp_.assign(model_->obstacles.size(), 0);
-  body_.assign(model_->shapes.size(), Probe{});
-  std::vector<Eigen::Isometry3d> identity(model_->shapes.size(), Eigen::Isometry3d::Identity());
+  body_.assign(static_cast<std::size_t>(shapeCount()), Probe{});
+  std::vector<Eigen::Isometry3d> identity(static_cast<std::size_t>(shapeCount()), Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < identity.size(); ++i) {
     body_[i] = bodyProbe(static_cast<int>(i));
   }
@@ -164,16 +140,17 @@ std::unique_ptr<CollisionBackend> OdeWorld::cloneBackend() const {
 }
 
 OdeWorld::Probe OdeWorld::bodyProbe(int shape) const {
-  const BodyShapeModel& m = model_->shapes[shape];
+  const Shape& s = body().shapes[shape].shape;
   Probe p = body_[shape];
-  p.box = m.type == ShapeType::kBox;
-  p.half_mm = m.half_mm;
-  p.radius_mm = m.radius_mm;
+  p.box = s.type == ShapeType::kBox;
+  p.half_mm = p.box ? Vec3(0.5 * s.size_mm) : Vec3::Zero();
+  p.radius_mm = p.box ? 0.0 : s.radius_mm;
+  const double half_length_mm = s.type == ShapeType::kCapsule ? 0.5 * s.length_mm : 0.0;
   if (p.box) {
     p.a = p.b = p.X_WS.translation();
   } else {
-    p.a = p.X_WS * Vec3(0.0, 0.0, -m.half_length_mm);
-    p.b = p.X_WS * Vec3(0.0, 0.0, m.half_length_mm);
+    p.a = p.X_WS * Vec3(0.0, 0.0, -half_length_mm);
+    p.b = p.X_WS * Vec3(0.0, 0.0, half_length_mm);
   }
   return p;
 }
@@ -227,19 +204,20 @@ const std::vector<int>& OdeWorld::candidates(const Probe& probe, double m) {
 
 bool OdeWorld::pointInPrimitive(const Vec3& p_W, int obstacle) const {
   const ObstacleModel& o = model_->obstacles[obstacle];
+  const Shape& s = scene().obstacles[obstacle].shape;
   const dGeomID g = obstacle_geoms_[obstacle][0];
   switch (o.type) {
     case ShapeType::kBox: {
       // dGeomBoxPointDepth returns -(distance to the far face) just outside a face: useless for touching.
       const Vec3 p = o.X_OW * p_W;
-      return (p.cwiseAbs().array() <= 0.5 * o.size_mm.array() + kTouch_mm).all();
+      return (p.cwiseAbs().array() <= 0.5 * s.size_mm.array() + kTouch_mm).all();
     }
     case ShapeType::kSphere: return dGeomSpherePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
     case ShapeType::kCapsule: return dGeomCapsulePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
     case ShapeType::kCylinder: {
       // ODE 0.16 has no cylinder point depth.
       const Vec3 p = o.X_OW * p_W;
-      return std::hypot(p.x(), p.y()) <= o.radius_mm + kTouch_mm && std::abs(p.z()) <= 0.5 * o.length_mm + kTouch_mm;
+      return std::hypot(p.x(), p.y()) <= s.radius_mm + kTouch_mm && std::abs(p.z()) <= 0.5 * s.length_mm + kTouch_mm;
     }
     case ShapeType::kMesh: break;
   }

@@ -78,30 +78,18 @@
 
 namespace narrowgap::collision_ode {
 
-// One obstacle, immutable.
+// What the queries derive from one obstacle of the scene (the obstacle
+// itself, its shape and pose, is CollisionBackend::scene()'s).
 struct ObstacleModel {
   ShapeType type = ShapeType::kSphere;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_OW = Eigen::Isometry3d::Identity();
-  Vec3 size_mm = Vec3::Zero();  // box full sizes
-  double radius_mm = 0.0;       // sphere, cylinder, capsule
-  double length_mm = 0.0;       // cylinder, capsule
   Vec3 p_W_inside = Vec3::Zero();  // a point in the solid (a vertex of a mesh): for upper bounds
   std::shared_ptr<const OdeMesh> mesh;
-};
-
-// One body shape, immutable.
-struct BodyShapeModel {
-  ShapeType type = ShapeType::kSphere;
-  double radius_mm = 0.0;
-  double half_length_mm = 0.0;
-  Vec3 half_mm = Vec3::Zero();
 };
 
 // What clones share.
 struct WorldModel {
   std::vector<ObstacleModel> obstacles;
-  std::vector<BodyShapeModel> shapes;
   Options options;
   bool has_meshes = false;
 };

@@ -14,11 +14,9 @@ void Options::validate(const PluginOptions& options) const {
 }
 
 Options parseOptions(const PluginOptions& options) {
-  const Options defaults;
   Options o;
-  o.broadphase = options.get<bool>("broadphase", defaults.broadphase);
-  o.solid_meshes = options.get<bool>("solid_meshes", defaults.solid_meshes);
-  o.margin_mm = options.get<double>("margin_mm", defaults.margin_mm);
+  o.read(options);
+  o.margin_mm = options.get<double>("margin_mm", o.margin_mm);
   o.validate(options);
   options.rejectUnknown();
   return o;

@@ -2,17 +2,14 @@
 // stack entry in a study), with their defaults.
 #pragma once
 
+#include "narrowgap/collision_backend.h"
 #include "narrowgap/options.h"
 
 namespace narrowgap::collision_ode {
 
-struct Options {
-  // Cull obstacles with an ODE hash space; false tests every obstacle (a
-  // reference for the broad phase).
-  bool broadphase = true;
-  // Closed meshes are solids (a shape inside one is penetrating); false
-  // treats every mesh as a surface.
-  bool solid_meshes = true;
+// `broadphase` (default true: an ODE hash space) and `solid_meshes`
+// (default true), as CollisionBackendOptions documents, and:
+struct Options : CollisionBackendOptions {
   // The first inflation of an unbounded query, mm; it grows fourfold until a
   // contact is found, so it changes the work done, not the answers.
   double margin_mm = 50.0;
