@@ -1,3 +1,4 @@
+add_subdirectory(collision_shared)
 add_subdirectory(collision_fcl)
 add_subdirectory(ik_ceres)
 add_subdirectory(planner_ompl)

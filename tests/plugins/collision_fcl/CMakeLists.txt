@@ -4,7 +4,7 @@ narrowgap_add_test(collision_fcl_test
   SOURCES
     fcl_conformance_test.cpp
     fcl_backend_test.cpp
-  LIBRARIES narrowgap::conformance_collision
+  LIBRARIES collision_backend_cases
   LABELS plugin collision)
 target_compile_definitions(collision_fcl_test PRIVATE
   NARROWGAP_FCL_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_fcl>")

@@ -6,68 +6,30 @@
 #include <cmath>
 #include <random>
 
+#include "backend_cases.h"
 #include "narrowgap/conformance/collision_builders.h"
 #include "narrowgap/conformance/collision_reference.h"
 #include "narrowgap/conformance/collision_suite.h"
 #include "narrowgap/options.h"
 
-namespace narrowgap {
+namespace narrowgap::collision_tests {
 namespace {
 
-using conformance::at;
-using conformance::bodyOf;
-using conformance::loadCollisionFactory;
-using conformance::only;
-using conformance::sceneOf;
-using Eigen::Isometry3d;
-using Eigen::Vector3d;
-
-std::unique_ptr<CollisionWorld> makeWorld(std::shared_ptr<SceneGeometry> scene, std::shared_ptr<BodyGeometry> body,
-                                          const PluginOptions& options = {}) {
-  return loadCollisionFactory(NARROWGAP_FCL_PLUGIN_FILE, options)(CollisionSetup{std::move(scene), std::move(body)});
-}
+const std::string kPlugin = NARROWGAP_FCL_PLUGIN_FILE;
 
 TEST(FclOptions, UnknownAndMalformedOptionsAreRejected) {
-  auto scene = sceneOf({{"ball", Shape::sphere(10.0), at(Vector3d::Zero())}});
-  auto body = bodyOf({Shape::sphere(1.0)});
-  PluginOptions unknown;
-  unknown.set("broadphse", "true", "study.yaml:12");
-  try {
-    makeWorld(scene, body, unknown);
-    FAIL() << "an unknown option was accepted";
-  } catch (const OptionsError& e) {
-    EXPECT_EQ(e.key(), "broadphse");
-    EXPECT_EQ(e.where(), "study.yaml:12");
-    EXPECT_NE(std::string(e.what()).find("broadphase"), std::string::npos) << e.what();
-  }
-  PluginOptions malformed;
-  malformed.set("solid_meshes", "maybe");
-  EXPECT_THROW(makeWorld(scene, body, malformed), OptionsError);
+  expectUnknownAndMalformedOptionsRejected(kPlugin, "broadphse", "broadphase");
 }
 
 TEST(FclOptions, SolidMeshesOffTreatsClosedMeshesAsSurfaces) {
-  auto mesh = conformance::makeBoxMesh(Vector3d(100, 100, 100), 2);
-  auto scene = sceneOf({{"shell", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  auto body = bodyOf({Shape::sphere(5.0)});
-  PluginOptions surface;
-  surface.set("solid_meshes", "false");
-  auto world = makeWorld(scene, body, surface);
-  EXPECT_FALSE(world->capabilities().mesh_interior_is_solid);
-  EXPECT_NEAR(only(*world, at(Vector3d(0, 0, 10))).distance_mm, 40.0 - 5.0, 1e-9);
-  EXPECT_TRUE(world->sphereFree(Vector3d(0, 0, 10), 5.0));
-  EXPECT_FALSE(world->segmentHits(Vector3d(-10, 0, 0), Vector3d(10, 0, 0)));
-  auto solid = makeWorld(scene, body);
-  EXPECT_TRUE(solid->capabilities().mesh_interior_is_solid);
-  EXPECT_NEAR(only(*solid, at(Vector3d(0, 0, 10))).distance_mm, -(40.0 + 5.0), 1e-9);
-  EXPECT_FALSE(solid->sphereFree(Vector3d(0, 0, 10), 5.0));
-  EXPECT_TRUE(solid->segmentHits(Vector3d(-10, 0, 0), Vector3d(10, 0, 0)));
+  expectSolidMeshesOffTreatsClosedMeshesAsSurfaces(kPlugin, 1e-9);
 }
 
 TEST(FclMeshes, OpenMeshIsASurfaceEvenWhenSolidIsOn) {
   auto mesh = conformance::makeBoxMesh(Vector3d(100, 100, 100), 1);
   mesh->triangles.pop_back();  // a hole: no longer closed
   auto scene = sceneOf({{"open", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  auto world = makeWorld(scene, bodyOf({Shape::sphere(5.0)}));
+  auto world = makeWorld(kPlugin, scene, bodyOf({Shape::sphere(5.0)}));
   const ShapeDistance d = only(*world, at(Vector3d(0, 0, 10)));
   EXPECT_GT(d.distance_mm, 0.0);
   EXPECT_NEAR(d.distance_mm, conformance::segmentMeshDistance(Vector3d(0, 0, 10), Vector3d(0, 0, 10), *mesh,
@@ -78,7 +40,7 @@ TEST(FclMeshes, InwardWoundClosedMeshIsStillSolid) {
   auto mesh = conformance::makeBoxMesh(Vector3d(100, 100, 100), 2);
   for (auto& t : mesh->triangles) std::swap(t[1], t[2]);
   auto scene = sceneOf({{"inverted", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  auto world = makeWorld(scene, bodyOf({Shape::capsule(3.0, 20.0)}));
+  auto world = makeWorld(kPlugin, scene, bodyOf({Shape::capsule(3.0, 20.0)}));
   EXPECT_NEAR(only(*world, at(Vector3d(0, 0, 80))).distance_mm, 80.0 - 50.0 - 10.0 - 3.0, 1e-9);
   EXPECT_LT(only(*world, at(Vector3d(0, 0, 10))).distance_mm, -3.0);
 }
@@ -90,14 +52,14 @@ TEST(FclTraps, TouchingShapesDoNotAbort) {
                         {"block", Shape::box(Vector3d(50, 50, 50)), at(Vector3d(300, 0, 0))},
                         {"drum", Shape::cylinder(20, 60), at(Vector3d(-300, 0, 0))}});
   auto body = bodyOf({Shape::box(Vector3d(20, 20, 20))});
-  auto world = makeWorld(scene, body);
+  auto world = makeWorld(kPlugin, scene, body);
   // Face to face on the mesh, on the box, on the cylinder's cap; a corner on a mesh vertex.
   EXPECT_NEAR(only(*world, at(Vector3d(0, 0, 60))).distance_mm, 0.0, 1e-6);
   EXPECT_NEAR(only(*world, at(Vector3d(300, 0, 35))).distance_mm, 0.0, 1e-6);
   EXPECT_NEAR(only(*world, at(Vector3d(-300, 0, 40))).distance_mm, 0.0, 1e-6);
   EXPECT_NEAR(only(*world, at(Vector3d(60, 60, 60))).distance_mm, 0.0, 1e-6);
   // Spheres and capsules touching a mesh at a face, an edge and a vertex.
-  auto round = makeWorld(scene, bodyOf({Shape::capsule(5.0, 30.0)}));
+  auto round = makeWorld(kPlugin, scene, bodyOf({Shape::capsule(5.0, 30.0)}));
   EXPECT_NEAR(only(*round, at(Vector3d(0, 0, 50 + 5 + 15))).distance_mm, 0.0, 1e-9);
   EXPECT_NEAR(only(*round, at(Vector3d(55, 0, 50), M_PI / 2, Vector3d::UnitX())).distance_mm, 0.0, 1e-9);
   const Vector3d corner(50, 50, 50);
@@ -109,7 +71,7 @@ TEST(FclTraps, TouchingShapesDoNotAbort) {
 TEST(FclTraps, BoxPairsThroughFclAreExact) {
   auto scene = sceneOf({{"block", Shape::box(Vector3d(100, 80, 60)), at(Vector3d::Zero(), 0.3, Vector3d(1, 2, 0))},
                         {"drum", Shape::cylinder(20, 60), at(Vector3d(0, 0, -500))}});
-  auto world = makeWorld(scene, bodyOf({Shape::box(Vector3d(20, 20, 20))}));
+  auto world = makeWorld(kPlugin, scene, bodyOf({Shape::box(Vector3d(20, 20, 20))}));
   const Isometry3d& X_WO = scene->obstacles[0].X_WO;
   for (double gap : {5.0, 0.5, -3.0}) {
     const ShapeDistance d = only(*world, X_WO * at(Vector3d(10, 5, 30 + 10 + gap), 0.2));
@@ -123,48 +85,17 @@ TEST(FclTraps, BoxPairsThroughFclAreExact) {
   }
 }
 
-TEST(FclTraps, MeshesInTheBodyAndBadInputThrowInsteadOfAborting) {
-  auto mesh = conformance::makeBoxMesh(Vector3d(10, 10, 10), 1);
-  auto scene = sceneOf({{"shell", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  EXPECT_THROW(makeWorld(scene, bodyOf({Shape::triangleMesh(mesh)})), std::invalid_argument) << "mesh-mesh";
-  EXPECT_THROW(makeWorld(scene, bodyOf({Shape::cylinder(1, 2)})), std::invalid_argument);
-  EXPECT_THROW(makeWorld(sceneOf({{"bad", Shape::sphere(-1.0), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)})),
-               std::invalid_argument);
-  auto empty = std::make_shared<TriangleMesh>();
-  EXPECT_THROW(makeWorld(sceneOf({{"empty", Shape::triangleMesh(empty), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)})),
-               std::invalid_argument);
-  auto world = makeWorld(scene, bodyOf({Shape::sphere(1.0)}));
-  std::vector<Isometry3d> two(2, Isometry3d::Identity());
-  EXPECT_THROW(world->setBodyPoses(two), std::invalid_argument);
-  auto body = std::make_shared<BodyGeometry>(*bodyOf({Shape::sphere(1.0)}));
-  body->self_pairs = {{0, 3}};
-  EXPECT_THROW(makeWorld(scene, body), std::invalid_argument);
-}
+TEST(FclTraps, MeshesInTheBodyAndBadInputThrowInsteadOfAborting) { expectBadGeometryThrows(kPlugin); }
 
-TEST(FclQueries, DegenerateAndEmptyQueries) {
-  auto world = makeWorld(sceneOf({}), bodyOf({Shape::sphere(1.0)}));
-  std::vector<ShapeDistance> out;
-  world->bodyDistances(DistanceQuery{}, out);
-  EXPECT_TRUE(out.empty());
-  EXPECT_TRUE(std::isinf(world->sphereDistance(Vector3d::Zero(), 1.0)));
-  EXPECT_TRUE(world->sphereFree(Vector3d::Zero(), 1.0));
-  EXPECT_FALSE(world->segmentHits(Vector3d::Zero(), Vector3d::Zero()));
-
-  auto mesh = conformance::makeBoxMesh(Vector3d(100, 100, 100), 2);
-  auto scene = sceneOf({{"shell", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  auto meshed = makeWorld(scene, bodyOf({Shape::capsule(2.0, 0.0)}));  // a capsule of length 0 is a sphere
-  EXPECT_NEAR(only(*meshed, at(Vector3d(0, 0, 60))).distance_mm, 8.0, 1e-9);
-  EXPECT_TRUE(meshed->segmentHits(Vector3d(0, 0, 50), Vector3d(0, 0, 50))) << "a point on the surface";
-  EXPECT_FALSE(meshed->segmentHits(Vector3d(0, 0, 51), Vector3d(0, 0, 51)));
-}
+TEST(FclQueries, DegenerateAndEmptyQueries) { expectEmptySceneAndPointQueries(kPlugin, 1e-9); }
 
 TEST(FclBroadphase, BroadphaseAgreesWithBruteForce) {
   auto scene = conformance::makeTestScene(2000);
   auto body = conformance::makeTestBody();
   PluginOptions brute;
   brute.set("broadphase", "false");
-  auto fast = makeWorld(scene, body);
-  auto slow = makeWorld(scene, body, brute);
+  auto fast = makeWorld(kPlugin, scene, body);
+  auto slow = makeWorld(kPlugin, scene, body, brute);
   std::mt19937 rng(3);
   std::vector<ShapeDistance> a;
   std::vector<ShapeDistance> b;
@@ -192,4 +123,4 @@ TEST(FclBroadphase, BroadphaseAgreesWithBruteForce) {
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::collision_tests

@@ -5,7 +5,7 @@ narrowgap_add_test(collision_ode_test
   SOURCES
     ode_conformance_test.cpp
     ode_backend_test.cpp
-  LIBRARIES narrowgap::conformance_collision Threads::Threads
+  LIBRARIES collision_backend_cases Threads::Threads
   LABELS plugin collision)
 target_compile_definitions(collision_ode_test PRIVATE
   NARROWGAP_ODE_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_ode>")

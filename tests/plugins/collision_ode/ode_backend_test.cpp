@@ -8,68 +8,32 @@
 #include <random>
 #include <thread>
 
+#include "backend_cases.h"
 #include "narrowgap/conformance/collision_builders.h"
 #include "narrowgap/conformance/collision_reference.h"
 #include "narrowgap/conformance/collision_suite.h"
 #include "narrowgap/options.h"
 
-namespace narrowgap {
+namespace narrowgap::collision_tests {
 namespace {
 
-using conformance::at;
-using conformance::bodyOf;
-using conformance::loadCollisionFactory;
-using conformance::only;
-using conformance::sceneOf;
-using Eigen::Isometry3d;
-using Eigen::Vector3d;
-
-std::unique_ptr<CollisionWorld> makeWorld(std::shared_ptr<SceneGeometry> scene, std::shared_ptr<BodyGeometry> body,
-                                          const PluginOptions& options = {}) {
-  return loadCollisionFactory(NARROWGAP_ODE_PLUGIN_FILE, options)(CollisionSetup{std::move(scene), std::move(body)});
-}
+const std::string kPlugin = NARROWGAP_ODE_PLUGIN_FILE;
 
 TEST(OdeOptions, UnknownAndMalformedOptionsAreRejected) {
+  expectUnknownAndMalformedOptionsRejected(kPlugin, "margn_mm", "margin_mm");
   auto scene = sceneOf({{"ball", Shape::sphere(10.0), at(Vector3d::Zero())}});
   auto body = bodyOf({Shape::sphere(1.0)});
-  PluginOptions unknown;
-  unknown.set("margn_mm", "10", "study.yaml:12");
-  try {
-    makeWorld(scene, body, unknown);
-    FAIL() << "an unknown option was accepted";
-  } catch (const OptionsError& e) {
-    EXPECT_EQ(e.key(), "margn_mm");
-    EXPECT_EQ(e.where(), "study.yaml:12");
-    EXPECT_NE(std::string(e.what()).find("margin_mm"), std::string::npos) << e.what();
-  }
-  PluginOptions malformed;
-  malformed.set("solid_meshes", "maybe");
-  EXPECT_THROW(makeWorld(scene, body, malformed), OptionsError);
   PluginOptions negative;
   negative.set("margin_mm", "-5");
-  EXPECT_THROW(makeWorld(scene, body, negative), OptionsError);
+  EXPECT_THROW(makeWorld(kPlugin, scene, body, negative), OptionsError);
   PluginOptions fine;
   fine.set("margin_mm", "5");
   fine.set("broadphase", "false");
-  EXPECT_NO_THROW(makeWorld(scene, body, fine));
+  EXPECT_NO_THROW(makeWorld(kPlugin, scene, body, fine));
 }
 
 TEST(OdeOptions, SolidMeshesOffTreatsClosedMeshesAsSurfaces) {
-  auto mesh = conformance::makeBoxMesh(Vector3d(100, 100, 100), 2);
-  auto scene = sceneOf({{"shell", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  auto body = bodyOf({Shape::sphere(5.0)});
-  PluginOptions surface;
-  surface.set("solid_meshes", "false");
-  auto world = makeWorld(scene, body, surface);
-  EXPECT_FALSE(world->capabilities().mesh_interior_is_solid);
-  EXPECT_NEAR(only(*world, at(Vector3d(0, 0, 10))).distance_mm, 40.0 - 5.0, 1e-5);
-  EXPECT_TRUE(world->sphereFree(Vector3d(0, 0, 10), 5.0));
-  EXPECT_FALSE(world->segmentHits(Vector3d(-10, 0, 0), Vector3d(10, 0, 0)));
-  auto solid = makeWorld(scene, body);
-  EXPECT_TRUE(solid->capabilities().mesh_interior_is_solid);
-  EXPECT_NEAR(only(*solid, at(Vector3d(0, 0, 10))).distance_mm, -(40.0 + 5.0), 1e-5);
-  EXPECT_FALSE(solid->sphereFree(Vector3d(0, 0, 10), 5.0));
-  EXPECT_TRUE(solid->segmentHits(Vector3d(-10, 0, 0), Vector3d(10, 0, 0)));
+  expectSolidMeshesOffTreatsClosedMeshesAsSurfaces(kPlugin, 1e-5);
 }
 
 // The margin option only sets where the search starts: answers are the same.
@@ -80,8 +44,8 @@ TEST(OdeOptions, MarginDoesNotChangeAnswers) {
   small.set("margin_mm", "0.5");
   PluginOptions large;
   large.set("margin_mm", "400");
-  auto a = makeWorld(scene, body, small);
-  auto b = makeWorld(scene, body, large);
+  auto a = makeWorld(kPlugin, scene, body, small);
+  auto b = makeWorld(kPlugin, scene, body, large);
   std::mt19937 rng(17);
   std::vector<ShapeDistance> da, db;
   for (int k = 0; k < 4; ++k) {
@@ -107,7 +71,7 @@ TEST(OdeMeshes, DistancesToMeshesMatchTheReference) {
   auto body = bodyOf({Shape::capsule(6.0, 50.0), Shape::sphere(8.0)});
   PluginOptions surface;  // the reference cannot tell the inside of a torus
   surface.set("solid_meshes", "false");
-  auto world = makeWorld(scene, body, surface);
+  auto world = makeWorld(kPlugin, scene, body, surface);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-250.0, 400.0);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
@@ -143,12 +107,12 @@ TEST(OdeMeshes, DistancesToMeshesMatchTheReference) {
 // must still be exact, also for a box body shape's edges.
 TEST(OdeGaps, CapsuleAndBoxAgainstCylinder) {
   auto scene = sceneOf({{"drum", Shape::cylinder(20.0, 80.0), at(Vector3d::Zero())}});
-  auto world = makeWorld(scene, bodyOf({Shape::capsule(5.0, 40.0)}));
+  auto world = makeWorld(kPlugin, scene, bodyOf({Shape::capsule(5.0, 40.0)}));
   // Lying across the side at 7 mm, tilted along the axis; standing on the cap at 3 mm.
   EXPECT_NEAR(only(*world, at(Vector3d(20 + 7 + 5, 0, 10), M_PI / 2, Vector3d::UnitX())).distance_mm, 7.0, 1e-6);
   EXPECT_NEAR(only(*world, at(Vector3d(5, 0, 40 + 3 + 5 + 20))).distance_mm, 3.0, 1e-6);
   EXPECT_NEAR(only(*world, at(Vector3d(5, 0, 40 - 4 + 5 + 20))).distance_mm, -4.0, 1e-6);
-  auto boxed = makeWorld(scene, bodyOf({Shape::box(Vector3d(20, 20, 20))}));
+  auto boxed = makeWorld(kPlugin, scene, bodyOf({Shape::box(Vector3d(20, 20, 20))}));
   EXPECT_NEAR(only(*boxed, at(Vector3d(0, 0, 40 + 10 + 6))).distance_mm, 6.0, 1e-6) << "face over the cap";
   // An edge towards the side: the box turned 45 degrees about z, its edge 4 mm from the side.
   EXPECT_NEAR(only(*boxed, at(Vector3d(20 + 4 + 10 * std::sqrt(2.0), 0, 0), M_PI / 4)).distance_mm, 4.0, 1e-6);
@@ -158,7 +122,7 @@ TEST(OdeGaps, CapsuleAndBoxAgainstCylinder) {
 TEST(OdeThreads, ClonesInParallelThreadsAnswerAsOneThreadDoes) {
   auto scene = conformance::makeTestScene(3000);
   auto body = conformance::makeTestBody();
-  auto world = makeWorld(scene, body);
+  auto world = makeWorld(kPlugin, scene, body);
   std::mt19937 rng(23);
   std::vector<std::vector<Isometry3d>> poses;
   for (int k = 0; k < 6; ++k) poses.push_back(conformance::randomPoses(*body, scene->workspace, rng));
@@ -202,22 +166,9 @@ TEST(OdeThreads, ClonesInParallelThreadsAnswerAsOneThreadDoes) {
 }
 
 TEST(OdeInput, BadInputThrowsInsteadOfAborting) {
-  auto mesh = conformance::makeBoxMesh(Vector3d(10, 10, 10), 1);
-  auto scene = sceneOf({{"shell", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  EXPECT_THROW(makeWorld(scene, bodyOf({Shape::triangleMesh(mesh)})), std::invalid_argument) << "mesh in the body";
-  EXPECT_THROW(makeWorld(scene, bodyOf({Shape::cylinder(1, 2)})), std::invalid_argument);
-  EXPECT_THROW(makeWorld(sceneOf({{"bad", Shape::sphere(-1.0), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)})),
-               std::invalid_argument);
-  auto empty = std::make_shared<TriangleMesh>();
-  EXPECT_THROW(makeWorld(sceneOf({{"empty", Shape::triangleMesh(empty), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)})),
-               std::invalid_argument);
-  auto broken = std::make_shared<TriangleMesh>(*mesh);
-  broken->triangles[0][1] = 99;
-  EXPECT_THROW(makeWorld(sceneOf({{"broken", Shape::triangleMesh(broken), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)})),
-               std::invalid_argument);
-  auto world = makeWorld(scene, bodyOf({Shape::sphere(1.0)}));
-  std::vector<Isometry3d> two(2, Isometry3d::Identity());
-  EXPECT_THROW(world->setBodyPoses(two), std::invalid_argument);
+  expectBadGeometryThrows(kPlugin);
+  // ODE asserts on non-finite input: it must be refused before reaching ODE.
+  auto world = makeWorld(kPlugin, sceneOf({{"ball", Shape::sphere(10.0), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)}));
   Isometry3d nan_pose = Isometry3d::Identity();
   nan_pose.translation().x() = std::nan("");
   EXPECT_THROW(world->setBodyPoses(std::span<const Isometry3d>(&nan_pose, 1)), std::invalid_argument);
@@ -229,29 +180,16 @@ TEST(OdeInput, BadInputThrowsInsteadOfAborting) {
   query.shapes = bad;
   std::vector<ShapeDistance> out;
   EXPECT_THROW(world->bodyDistances(query, out), std::out_of_range);
-  auto body = std::make_shared<BodyGeometry>(*bodyOf({Shape::sphere(1.0)}));
-  body->self_pairs = {{0, 3}};
-  EXPECT_THROW(makeWorld(scene, body), std::invalid_argument);
 }
 
 TEST(OdeQueries, EmptySceneAndPoints) {
-  auto world = makeWorld(sceneOf({}), bodyOf({Shape::sphere(1.0)}));
-  std::vector<ShapeDistance> out;
-  world->bodyDistances(DistanceQuery{}, out);
-  EXPECT_TRUE(out.empty());
-  EXPECT_TRUE(std::isinf(world->sphereDistance(Vector3d::Zero(), 1.0)));
-  EXPECT_TRUE(world->sphereFree(Vector3d::Zero(), 1.0));
-  EXPECT_FALSE(world->segmentHits(Vector3d::Zero(), Vector3d::Zero()));
-
-  auto mesh = conformance::makeBoxMesh(Vector3d(100, 100, 100), 2);
-  auto scene = sceneOf({{"shell", Shape::triangleMesh(mesh), at(Vector3d::Zero())}});
-  auto meshed = makeWorld(scene, bodyOf({Shape::capsule(2.0, 0.0)}));  // a capsule of length 0 is a sphere
-  EXPECT_NEAR(only(*meshed, at(Vector3d(0, 0, 60))).distance_mm, 8.0, 1e-5);
-  EXPECT_TRUE(meshed->segmentHits(Vector3d(0, 0, 50), Vector3d(0, 0, 50))) << "a point on the surface";
-  EXPECT_FALSE(meshed->segmentHits(Vector3d(0, 0, 51), Vector3d(0, 0, 51)));
+  expectEmptySceneAndPointQueries(kPlugin, 1e-5);
   // Far away: the growing margin still resolves the distance.
+  auto mesh = conformance::makeBoxMesh(Vector3d(100, 100, 100), 2);
+  auto meshed = makeWorld(kPlugin, sceneOf({{"shell", Shape::triangleMesh(mesh), at(Vector3d::Zero())}}),
+                          bodyOf({Shape::capsule(2.0, 0.0)}));
   EXPECT_NEAR(only(*meshed, at(Vector3d(0, 0, 5050))).distance_mm, 5000.0 - 2.0, 1e-4);
 }
 
 }  // namespace
-}  // namespace narrowgap
+}  // namespace narrowgap::collision_tests
