@@ -126,16 +126,19 @@ void CollisionBackend::setBodyPoses(std::span<const Eigen::Isometry3d> X_WS) {
   moveBodyShapes(X_WS);
 }
 
-void CollisionBackend::checkShape(int shape) const {
-  if (shape < 0 || shape >= shapeCount()) {
-    throw std::out_of_range(name() + ": body shape index " + std::to_string(shape));
+void CollisionBackend::checkShapes(const DistanceQuery& query) const {
+  if (query.all) return;
+  for (int shape : query.shapes) {
+    if (shape < 0 || shape >= shapeCount()) {
+      throw std::out_of_range(name() + ": body shape index " + std::to_string(shape));
+    }
   }
 }
 
 void CollisionBackend::bodyDistances(const DistanceQuery& query, std::vector<ShapeDistance>& out) {
   out.clear();
+  checkShapes(query);
   const auto one = [&](int shape) {
-    checkShape(shape);
     ShapeDistance d;
     if (nearestObstacle(shape, query.max_distance_mm, &d)) {
       d.shape = shape;
@@ -150,9 +153,9 @@ void CollisionBackend::bodyDistances(const DistanceQuery& query, std::vector<Sha
 }
 
 ShapeDistance CollisionBackend::minBodyDistance(const DistanceQuery& query) {
+  checkShapes(query);
   ShapeDistance best;
   const auto one = [&](int shape) {
-    checkShape(shape);
     // Only obstacles nearer than the best so far matter. The limit stays at 0
     // or above: searches bounded by a separation (a broad phase of boxes,
     // an inflated margin) bound overlaps only by 0.

@@ -121,8 +121,9 @@ class NARROWGAP_EXPORT CollisionBackend : public CollisionWorld {
   virtual bool sphereTouchesNothing(const Eigen::Vector3d& center_W, double radius_mm);
 
  private:
-  // Throws std::out_of_range for a shape index not in [0, shapeCount()).
-  void checkShape(int shape) const;
+  // Throws std::out_of_range for a queried shape index not in
+  // [0, shapeCount()), before any hook runs.
+  void checkShapes(const DistanceQuery& query) const;
   void checkPoint(const char* method, const Eigen::Vector3d& p_W) const;
   void checkSphere(const char* method, const Eigen::Vector3d& center_W, double radius_mm) const;
 
