@@ -261,23 +261,24 @@ bool OdeWorld::segmentTouches(const Eigen::Vector3d& a_W, const Eigen::Vector3d&
   return false;
 }
 
-ShapeDistance OdeWorld::sphereNearest(const Eigen::Vector3d& center_W, double radius_mm) {
-  OdeThread::ensure();
+OdeWorld::Probe OdeWorld::sphereProbe(const Vec3& center_W, double radius_mm) {
   Probe probe;
   probe.a = probe.b = center_W;
   probe.radius_mm = radius_mm;
+  return probe;
+}
+
+ShapeDistance OdeWorld::sphereNearest(const Eigen::Vector3d& center_W, double radius_mm) {
+  OdeThread::ensure();
   ShapeDistance d;
-  if (!nearestToProbe(probe, std::numeric_limits<double>::infinity(), &d)) return ShapeDistance{};
+  if (!nearestToProbe(sphereProbe(center_W, radius_mm), std::numeric_limits<double>::infinity(), &d)) return {};
   return d;
 }
 
 bool OdeWorld::sphereTouchesNothing(const Eigen::Vector3d& center_W, double radius_mm) {
   OdeThread::ensure();
-  Probe probe;
-  probe.a = probe.b = center_W;
-  probe.radius_mm = radius_mm;
   ShapeDistance d;
-  return !nearestToProbe(probe, 0.0, &d);
+  return !nearestToProbe(sphereProbe(center_W, radius_mm), 0.0, &d);
 }
 
 }  // namespace narrowgap::collision_ode

@@ -123,6 +123,7 @@ class OdeWorld final : public CollisionBackend {
     Vec3 half_mm = Vec3::Zero();                              // box
   };
   Probe bodyProbe(int shape) const;
+  static Probe sphereProbe(const Vec3& center_W, double radius_mm);
 
   // The nearest obstacle of a probe if its signed distance is <= limit.
   bool nearestToProbe(const Probe& probe, double limit, ShapeDistance* out);
