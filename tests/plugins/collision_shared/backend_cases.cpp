@@ -22,7 +22,7 @@ void expectUnknownAndMalformedOptionsRejected(const std::string& plugin_file, co
   auto scene = sceneOf({{"ball", Shape::sphere(10.0), at(Vector3d::Zero())}});
   auto body = bodyOf({Shape::sphere(1.0)});
   PluginOptions unknown;
-  unknown.set(misspelt, "true", "study.yaml:12");
+  unknown.set(misspelt, "true", {"study.yaml", 12});
   try {
     makeWorld(plugin_file, scene, body, unknown);
     ADD_FAILURE() << "an unknown option was accepted";

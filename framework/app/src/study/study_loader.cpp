@@ -234,6 +234,7 @@ Study loadStudy(const std::filesystem::path& file, const std::vector<std::string
   Study study;
   study.file = file;
   std::vector<study_detail::Override> parsed;
+  parsed.reserve(overrides.size());
   for (const auto& text : overrides) parsed.push_back(study_detail::parseOverride(text));
   auto targets_limits = [](const study_detail::Override& o) { return o.path[0] == "limits"; };
 
