@@ -141,7 +141,7 @@ TEST(CliStudy, CompareWritesTheTableCsvAndOmplLogForEveryStackAndSeed) {
   EXPECT_EQ(lines[0], "stack,seed,status,time_s,insertion_depth,goal_clearance,min_clearance,reason");
 
   // The OMPL benchmark log: each stack a planner with its two runs
-  // (the grammar itself is checked in planner_benchmark_log_test).
+  // (the grammar itself is checked in run_benchmark_log_test).
   std::ifstream log_in(out / "comparison.log");
   const std::string log((std::istreambuf_iterator<char>(log_in)), std::istreambuf_iterator<char>());
   EXPECT_THAT(log, HasSubstr("Experiment engine_bay_pipes\n"));

@@ -26,9 +26,7 @@ void rangedOptions(O& o, Visit&& visit) {
 }  // namespace
 
 void Options::validate() const {
-  rangedOptions(*this, [](const std::string& key, const auto& value, auto lo, auto hi) {
-    checkOptionRange(key, value, decltype(value + 0)(lo), decltype(value + 0)(hi));
-  });
+  rangedOptions(*this, OptionRangeCheck{});
   if (max_step_mm < step_mm) {
     throw OptionsError("max_step", {},
                        "max_step: max_step (" + std::to_string(max_step_mm) + " mm) must not be below step (" +
@@ -38,9 +36,7 @@ void Options::validate() const {
 
 Options parseOptions(const PluginOptions& options) {
   Options o;
-  rangedOptions(o, [&](const std::string& key, auto& field, auto lo, auto hi) {
-    field = options.getInRange(key, field, decltype(field + 0)(lo), decltype(field + 0)(hi));
-  });
+  rangedOptions(o, options.rangedReader());
   o.shortcut = options.get("shortcut", o.shortcut);
   options.checkAt([&] { o.validate(); });
   options.rejectUnknown();

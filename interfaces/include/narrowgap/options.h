@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 
 #include "narrowgap/source_location.h"
@@ -95,6 +96,16 @@ class PluginOptions {
   // the reads were recorded).
   void rejectUnknown(const std::vector<std::string>& known) const { rejectUnread(known); }
 
+  // The visitor that reads a plugin's table of ranged options (docs/plugins.md,
+  // "The plugin template"): each (key, field, lo, hi) into its field, with
+  // getInRange.
+  auto rangedReader() const {
+    return [this](const std::string& key, auto& field, auto lo, auto hi) {
+      using T = std::decay_t<decltype(field)>;
+      field = getInRange<T>(key, field, static_cast<T>(lo), static_cast<T>(hi));
+    };
+  }
+
   // Runs `check` (an Options struct's validate()) and gives an OptionsError
   // it throws without a place the place where its key was written.
   template <typename Check>
@@ -159,5 +170,14 @@ void checkOptionRange(const std::string& key, const T& value, const T& lo, const
   if (value >= lo && value <= hi) return;
   throw OptionsError(key, {}, key + ": " + PluginOptions::rangeMessage(lo, hi, std::to_string(value)));
 }
+
+// The visitor that checks a plugin's table of ranged options (its
+// Options::validate()): each (key, value, lo, hi) with checkOptionRange.
+struct OptionRangeCheck {
+  template <typename T, typename Bound>
+  void operator()(const std::string& key, const T& value, Bound lo, Bound hi) const {
+    checkOptionRange<T>(key, value, static_cast<T>(lo), static_cast<T>(hi));
+  }
+};
 
 }  // namespace narrowgap

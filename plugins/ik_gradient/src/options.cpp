@@ -25,17 +25,13 @@ void rangedOptions(O& o, Visit&& visit) {
 }  // namespace
 
 void Options::validate() const {
-  rangedOptions(*this, [](const std::string& key, const auto& value, auto lo, auto hi) {
-    checkOptionRange(key, value, decltype(value + 0)(lo), decltype(value + 0)(hi));
-  });
+  rangedOptions(*this, OptionRangeCheck{});
 
 }
 
 Options parseOptions(const PluginOptions& options) {
   Options o;
-  rangedOptions(o, [&](const std::string& key, auto& field, auto lo, auto hi) {
-    field = options.getInRange(key, field, decltype(field + 0)(lo), decltype(field + 0)(hi));
-  });
+  rangedOptions(o, options.rangedReader());
   options.checkAt([&] { o.validate(); });
   options.rejectUnknown();
   return o;

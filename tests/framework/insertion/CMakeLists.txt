@@ -1,12 +1,12 @@
 # Tests of framework/insertion: the paper's algorithm, step by step.
-narrowgap_add_test(planner_path_resampling_test
+narrowgap_add_test(insertion_path_resampling_test
   SOURCES path_resampling_test.cpp
   LIBRARIES narrowgap::framework
   LABELS unit)
 
 # The insertion planner's steps on hand-made worlds (fcl for the distances).
-narrowgap_add_test(planner_insertion_steps_test
+narrowgap_add_test(insertion_steps_test
   SOURCES insertion_steps_test.cpp
   LIBRARIES narrowgap::framework
   LABELS unit)
-add_dependencies(planner_insertion_steps_test narrowgap_collision_fcl)
+add_dependencies(insertion_steps_test narrowgap_collision_fcl)
