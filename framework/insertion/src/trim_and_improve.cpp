@@ -1,0 +1,129 @@
+#include "trim_and_improve.h"
+
+#include <algorithm>
+
+#include "narrowgap/insertion/gap_region.h"
+#include "search_common.h"
+
+namespace narrowgap::insertion_internal {
+
+namespace {
+
+// What is appended to a trimmed motion is checked as densely as the motion
+// was before it is kept, so the motion's least distances are kept up to
+// date here rather than re-checked at the end.
+struct AppendedSteps {
+  PoseEvaluator& eval;
+  const InsertionOptions& opt;
+  double least;
+  double least_self;
+
+  bool allowed(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) {
+    const StepDistances d = stepDistances(eval, &qa, qb, opt.dense_step_mm, std::max(least, 0.0),
+                                          std::max(least_self, opt.self_contact_mm), opt.self_contact_mm);
+    if (d.obstacle_mm <= 0.0 || d.self_mm <= opt.self_contact_mm) return false;
+    least = std::min(least, d.obstacle_mm);
+    least_self = std::min(least_self, d.self_mm);
+    return true;
+  }
+};
+
+// The candidate's trace and insertion as one motion, densely checked and cut
+// at its first bad configuration (kept: at least q_I); the contact is
+// recorded in the motion. Returns the check.
+DenseCheck trimAtFirstContact(AngleSearch& search, const InsertionInputs& in, const AngleCandidate& c, Motion& m) {
+  PoseEvaluator& eval = search.evaluator();
+  const ManikinModel& model = eval.model();
+  const HandInfo& hand = model.hand(in.side);
+  const InsertionOptions& opt = in.options;
+  const Eigen::Vector3d direction = (in.waypoints.back() - c.p_T).normalized();
+  m.theta_deg = sweepAngleDeg(in.parameters, c.angle_index);
+  m.p_T = c.p_T;
+  m.p_TS = c.p_TS;
+  m.p_NS = c.p_NS;
+  m.neg_dist_sum = c.score.neg_dist_sum;
+  m.configurations = c.trace;
+  m.configurations.insert(m.configurations.end(), c.insertion.begin(), c.insertion.end());
+  const DenseCheck check = denseCheck(eval, m.configurations, opt.dense_step_mm, opt.self_contact_mm,
+                                      search.sharedTrace().check, c.shared_length);
+  if (check.first_bad < m.configurations.size()) {
+    const Eigen::Vector3d tip = eval.framePosition(m.configurations[check.first_bad], hand.end_effector);
+    m.first_contact_depth_mm = (tip - c.p_T).dot(direction);
+    m.first_contact_shape = shapePart(search.rigid(), model, check.contact.shape);
+    m.first_contact_self = check.bad_is_self;
+    m.first_contact_obstacle = check.bad_is_self
+                                   ? "the manikin's own " + shapePart(search.rigid(), model, check.contact.obstacle)
+                                   : search.obstacleName(check.contact.obstacle);
+    m.first_contact_point_W = check.contact.p_W_obstacle;
+  }
+  m.configurations.resize(std::max<std::size_t>(check.first_bad, 1));
+  return check;
+}
+
+// (2) the depth: the fingertip dragged on toward p_N. The hand first keeps
+// the orientation the insertion gave it (inside the opening it translates,
+// as it went in); where that cannot go on, it may turn, the wrist rotation
+// held. An unreached solve is never kept. Then (1) the clearance: settle at
+// the reached fingertip position with the repulsive potential on, kept when
+// it adds clearance. Returns the clearance at the goal.
+double dragAndSettle(AngleSearch& search, const InsertionInputs& in, const AngleCandidate& c, AppendedSteps& steps,
+                     Motion& m) {
+  PoseEvaluator& eval = search.evaluator();
+  const HandInfo& hand = eval.model().hand(in.side);
+  const InsertionOptions& opt = in.options;
+  const auto stepFree = [&](const Eigen::VectorXd& qa, const Eigen::VectorXd& qb) { return steps.allowed(qa, qb); };
+  const Eigen::Matrix3d R_hold = eval.framePose(m.configurations.back(), hand.end_effector).linear();
+  const DragSolve solve = [&](const Eigen::VectorXd& q, const Eigen::Vector3d& target,
+                              bool turn) -> std::optional<Eigen::VectorXd> {
+    Eigen::VectorXd q_new = turn ? search.predictManikinConfig(q, target, q[hand.wrist_rotation], true, nullptr)
+                                 : search.predictManikinConfig(q, target, c.theta_rad, true, &R_hold);
+    if (!search.reached()) return std::nullopt;
+    return q_new;
+  };
+  const std::vector<Eigen::VectorXd> dragged =
+      dragToward(eval, hand.end_effector, m.configurations.back(), in.waypoints.back(),
+                 {opt.drag_step_mm, opt.drag_min_step_mm, opt.drag_max_step_mm, opt.drag_max_steps}, solve,
+                 stepFree);
+  m.configurations.insert(m.configurations.end(), dragged.begin(), dragged.end());
+  const Eigen::VectorXd q = m.configurations.back();
+  const Eigen::Vector3d tip = eval.framePosition(q, hand.end_effector);
+  double goal_clearance = eval.signedDistance(q).distance_mm;
+  const Eigen::VectorXd q_settled = search.predictManikinConfig(q, tip, c.theta_rad, true, &R_hold);
+  if (search.reached() && (eval.framePosition(q_settled, hand.end_effector) - tip).norm() < 0.5) {
+    const double d_settled = eval.signedDistance(q_settled).distance_mm;
+    if (d_settled > goal_clearance && stepFree(q, q_settled)) {
+      m.configurations.push_back(q_settled);
+      goal_clearance = d_settled;
+    }
+  }
+  return goal_clearance;
+}
+
+}  // namespace
+
+Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const AngleCandidate& c) {
+  PoseEvaluator& eval = search.evaluator();
+  const HandInfo& hand = eval.model().hand(in.side);
+  const InsertionOptions& opt = in.options;
+  const Eigen::Vector3d direction = (in.waypoints.back() - c.p_T).normalized();
+
+  Motion m;
+  const DenseCheck check = trimAtFirstContact(search, in, c, m);
+  AppendedSteps steps{eval, opt, check.min_distance_mm, check.min_self_distance_mm};
+  const double goal_clearance = dragAndSettle(search, in, c, steps, m);
+
+  // The kept prefix is free, and so is all that was appended; a motion bad
+  // from its first configuration on is bad in the way that configuration is.
+  m.collision_free = check.first_bad > 0 || check.bad_is_self;
+  m.self_collision_free = check.first_bad > 0 || !check.bad_is_self;
+  m.min_signed_distance_mm = steps.least;
+  m.min_self_distance_mm = steps.least_self;
+  m.goal_clearance_mm = goal_clearance;
+  const Eigen::Vector3d p_final = eval.framePosition(m.configurations.back(), hand.end_effector);
+  m.insertion_depth_mm = (p_final - c.p_T).dot(direction);
+  const auto& gap = in.gap;
+  m.inside_gap = gap ? gapContains(*gap, p_final) : m.insertion_depth_mm >= opt.depth_without_gap_mm;
+  return m;
+}
+
+}  // namespace narrowgap::insertion_internal
