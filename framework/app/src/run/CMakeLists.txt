@@ -3,6 +3,8 @@ target_sources(narrowgap_app PRIVATE
   compare.cpp
   interrupt.cpp
   output_folder.cpp
+  output_marker.cpp
+  output_write.cpp
   progress.cpp
   result_writer.cpp
   study_runner.cpp
