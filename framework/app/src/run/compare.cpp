@@ -110,40 +110,162 @@ std::string isoTimeNow() {
   return s.str();
 }
 
-}  // namespace
-
-void compareStacks(const Study& study, const PluginRegistry& registry, const CompareSettings& settings) {
+// The stacks of --stacks, every plugin they name known: unknown plugins are
+// bad input, found before anything runs.
+std::vector<StackName> checkedStacks(const CompareSettings& settings, const PluginRegistry& registry) {
   if (settings.stacks.empty()) throw InputError("", 0, "--stacks", "expected at least one stack, got none");
   if (settings.runs < 1) {
     throw InputError("", 0, "--runs", "expected a whole number >= 1, got " + std::to_string(settings.runs));
   }
   std::vector<StackName> stacks;
   for (const auto& text : settings.stacks) stacks.push_back(parseStack(text));
-  for (const auto& s : stacks) {  // unknown plugins are bad input, before anything runs
+  for (const auto& s : stacks) {
     registry.require(PluginKind::kCollision, s.collision, {"--stacks", 0});
     registry.require(PluginKind::kIk, s.ik, {"--stacks", 0});
     registry.require(PluginKind::kPlanner, s.planner, {"--stacks", 0});
   }
+  return stacks;
+}
+
+// The runs so far, and what each run needs to know of the comparison.
+struct CompareProgress {
+  const CompareSettings& settings;
+  std::ostream* progress;  // the runs' angle bars, none when quiet
+  std::vector<StackRun> rows;
+  int all_runs = 0;
+  int runs_done = 0;
+};
+
+// One run of `stack` with seed `seed`, in its own result folder below the
+// comparison's. A failure of the run is its row's reason; bad input and a
+// stop end the comparison (a stop after writing what is finished).
+StackRun runOnce(const Study& study, const PluginRegistry& registry, const StackName& stack, std::uint64_t seed,
+                 const CompareProgress& p) {
+  const CompareSettings& settings = p.settings;
+  const Study s = withStack(study, stack, seed);
+  RunSettings run;
+  run.output_dir = settings.output_dir / stack.folder() / ("seed" + std::to_string(seed));
+  run.progress = p.progress;
+  run.progress_terminal = settings.progress_terminal;
+  run.force = settings.force;
+  run.progress_label = "run " + std::to_string(p.runs_done + 1) + "/" + std::to_string(p.all_runs) + " " +
+                       stack.label() + " seed " + std::to_string(seed) + ": ";
+  StackRun row;
+  row.stack = stack.label();
+  row.folder = (fs::path(stack.folder()) / ("seed" + std::to_string(seed))).generic_string();
+  row.seed = seed;
+  row.status = "error";
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    runStudy(s, registry, run);
+    std::ifstream in(run.output_dir / "result.json");
+    const json result = json::parse(in);
+    row.status = result.value("status", "error");
+    row.reason = result.value("reason", "");
+    row.depth_mm = number(result, "insertion_depth");
+    row.goal_clearance_mm = number(result, "goal_clearance");
+    row.min_clearance_mm = number(result, "min_signed_distance");
+  } catch (const InputError&) {
+    throw;
+  } catch (const Interrupted& stop) {
+    stopWithFinished(stop, p.rows, p.all_runs, settings.output_dir);
+  } catch (const std::exception& e) {
+    row.reason = e.what();
+  }
+  row.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row;
+}
+
+// The per-run table: comparison.json's "runs", comparison.csv, and the run
+// folders the marker lists.
+struct RunsTable {
+  json runs = json::array();
+  std::string csv;
+  std::vector<std::string> folders;
+};
+
+RunsTable runsTable(const std::vector<StackRun>& rows, const fs::path& output_dir) {
+  RunsTable t;
+  std::ostringstream csv;
+  csv << "stack,seed,status,time_s,insertion_depth,goal_clearance,min_clearance,reason\n";
+  const auto opt = [](const std::optional<double>& v) { return v ? std::to_string(*v) : std::string(); };
+  for (const StackRun& r : rows) {
+    std::error_code ec;
+    t.folders.push_back(r.folder);
+    t.runs.push_back({{"stack", r.stack},
+                      {"seed", r.seed},
+                      {"status", r.status},
+                      {"reason", r.reason},
+                      {"time_s", r.time_s},
+                      {"insertion_depth", r.depth_mm ? json(*r.depth_mm) : json(nullptr)},
+                      {"goal_clearance", r.goal_clearance_mm ? json(*r.goal_clearance_mm) : json(nullptr)},
+                      {"min_clearance", r.min_clearance_mm ? json(*r.min_clearance_mm) : json(nullptr)},
+                      {"result_dir", r.folder},
+                      {"report", fs::exists(output_dir / r.folder / "report.html", ec) ? json(r.folder + "/report.html")
+                                                                                       : json(nullptr)}});
+    std::string reason = r.reason;
+    std::replace(reason.begin(), reason.end(), '"', '\'');
+    csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth_mm) << ','
+        << opt(r.goal_clearance_mm) << ',' << opt(r.min_clearance_mm) << ",\"" << reason << "\"\n";
+  }
+  t.csv = csv.str();
+  return t;
+}
+
+// comparison.log: the runs as OMPL's benchmark log, for Planner Arena.
+std::string benchmarkLog(const Study& study, const CompareSettings& settings, const std::string& started_at,
+                         std::chrono::steady_clock::time_point started, const std::vector<StackName>& stacks,
+                         const std::vector<StackRun>& rows) {
+  std::vector<std::string> labels;
+  for (const StackName& stack : stacks) labels.push_back(stack.label());
+  BenchmarkExperiment experiment;
+  experiment.name = study.name;
+  experiment.start_time = started_at;
+  experiment.seed = study.parameters.seed;
+  experiment.runs_per_stack = settings.runs;
+  experiment.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  experiment.setup = "study " + study.name + " (" + study.file.string() + ")\nstacks";
+  for (const StackName& stack : stacks) experiment.setup += " " + stack.label();
+  std::ostringstream benchmark_log;
+  writeOmplBenchmarkLog(benchmark_log, experiment, labels, rows);
+  return benchmark_log.str();
+}
+
+// The per-stack table on the log, and where the files are.
+void printTable(std::ostream& log, const json& table, const fs::path& output_dir) {
+  std::ostringstream out;
+  out << std::left << std::setw(24) << "stack" << std::setw(10) << "success" << std::setw(26) << "time s [min, max]"
+      << std::setw(26) << "depth mm" << std::setw(26) << "goal clearance mm" << "min clearance mm\n";
+  for (const json& t : table) {
+    out << std::setw(24) << t["stack"].get<std::string>() << std::setw(10)
+        << (std::to_string(t["successes"].get<int>()) + "/" + std::to_string(t["runs"].get<int>())) << std::setw(26)
+        << cell(t["time_s"], 3) << std::setw(26) << cell(t["insertion_depth"], 1) << std::setw(26)
+        << cell(t["goal_clearance"], 2) << cell(t["min_clearance"], 2) << "\n";
+  }
+  log << out.str() << "table: " << (output_dir / "comparison.json").string()
+      << ", comparison.csv, comparison.html; OMPL benchmark log: comparison.log\n";
+}
+
+}  // namespace
+
+void compareStacks(const Study& study, const PluginRegistry& registry, const CompareSettings& settings) {
+  const std::vector<StackName> stacks = checkedStacks(settings, registry);
   std::ostream* log = settings.quiet ? nullptr : settings.log;
   const OutputFolder folder = openCompareFolder(settings.output_dir, settings.force);
 
   const auto started = std::chrono::steady_clock::now();
   const std::string started_at = isoTimeNow();
-  std::vector<std::string> labels;
-  for (const StackName& stack : stacks) labels.push_back(stack.label());
-  std::vector<StackRun> rows;
+  CompareProgress p{settings, settings.quiet ? nullptr : settings.progress, {},
+                    static_cast<int>(stacks.size()) * settings.runs, 0};
   json table = json::array();
-  std::ostream* progress = settings.quiet ? nullptr : settings.progress;
   // On a terminal each run's angle bar names the run; plain logs get a line per quarter of the runs too.
-  ProgressBar bar(settings.progress_terminal ? nullptr : progress, false, "compare runs");
-  const int all_runs = static_cast<int>(stacks.size()) * settings.runs;
-  int runs_done = 0;
+  ProgressBar bar(settings.progress_terminal ? nullptr : p.progress, false, "compare runs");
   const auto stopIfAsked = [&](const char* during) {
     if (!interruptRequested()) return;
     try {
       throwIfInterrupted(during);
     } catch (const Interrupted& stop) {
-      stopWithFinished(stop, rows, all_runs, settings.output_dir);
+      stopWithFinished(stop, p.rows, p.all_runs, settings.output_dir);
     }
   };
   for (const StackName& stack : stacks) {
@@ -152,37 +274,7 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
     for (int r = 0; r < settings.runs; ++r) {
       stopIfAsked("compare, between runs");
       const std::uint64_t seed = study.parameters.seed + static_cast<std::uint64_t>(r);
-      const Study s = withStack(study, stack, seed);
-      RunSettings run;
-      run.output_dir = settings.output_dir / stack.folder() / ("seed" + std::to_string(seed));
-      run.progress = progress;
-      run.progress_terminal = settings.progress_terminal;
-      run.force = settings.force;
-      run.progress_label = "run " + std::to_string(runs_done + 1) + "/" + std::to_string(all_runs) + " " + stack.label() +
-                           " seed " + std::to_string(seed) + ": ";
-      StackRun row;
-      row.stack = stack.label();
-      row.folder = (fs::path(stack.folder()) / ("seed" + std::to_string(seed))).generic_string();
-      row.seed = seed;
-      row.status = "error";
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        runStudy(s, registry, run);
-        std::ifstream in(run.output_dir / "result.json");
-        const json result = json::parse(in);
-        row.status = result.value("status", "error");
-        row.reason = result.value("reason", "");
-        row.depth_mm = number(result, "insertion_depth");
-        row.goal_clearance_mm = number(result, "goal_clearance");
-        row.min_clearance_mm = number(result, "min_signed_distance");
-      } catch (const InputError&) {
-        throw;
-      } catch (const Interrupted& stop) {
-        stopWithFinished(stop, rows, all_runs, settings.output_dir);
-      } catch (const std::exception& e) {
-        row.reason = e.what();
-      }
-      row.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const StackRun row = runOnce(study, registry, stack, seed, p);
       if (log) *log << stack.label() << " seed " << seed << ": " << row.status << " in " << row.time_s << " s\n";
       times.push_back(row.time_s);
       if (row.status == "success") {
@@ -191,8 +283,9 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
         if (row.goal_clearance_mm) goal_clearances.push_back(*row.goal_clearance_mm);
         if (row.min_clearance_mm) min_clearances.push_back(*row.min_clearance_mm);
       }
-      rows.push_back(row);
-      bar.update(++runs_done, all_runs, "(" + stack.label() + " seed " + std::to_string(seed) + ": " + row.status + ")");
+      p.rows.push_back(row);
+      bar.update(++p.runs_done, p.all_runs,
+                 "(" + stack.label() + " seed " + std::to_string(seed) + ": " + row.status + ")");
     }
     table.push_back({{"stack", stack.label()},
                      {"runs", settings.runs},
@@ -204,63 +297,17 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
                      {"min_clearance", statsJson(min_clearances)}});
   }
 
-  json runs = json::array();
-  std::ostringstream csv;
-  csv << "stack,seed,status,time_s,insertion_depth,goal_clearance,min_clearance,reason\n";
-  const auto opt = [](const std::optional<double>& v) { return v ? std::to_string(*v) : std::string(); };
-  std::vector<std::string> run_folders;
-  for (const StackRun& r : rows) {
-    std::error_code ec;
-    run_folders.push_back(r.folder);
-    runs.push_back({{"stack", r.stack},
-                    {"seed", r.seed},
-                    {"status", r.status},
-                    {"reason", r.reason},
-                    {"time_s", r.time_s},
-                    {"insertion_depth", r.depth_mm ? json(*r.depth_mm) : json(nullptr)},
-                    {"goal_clearance", r.goal_clearance_mm ? json(*r.goal_clearance_mm) : json(nullptr)},
-                    {"min_clearance", r.min_clearance_mm ? json(*r.min_clearance_mm) : json(nullptr)},
-                    {"result_dir", r.folder},
-                    {"report", fs::exists(settings.output_dir / r.folder / "report.html", ec) ? json(r.folder + "/report.html")
-                                                                                               : json(nullptr)}});
-    std::string reason = r.reason;
-    std::replace(reason.begin(), reason.end(), '"', '\'');
-    csv << r.stack << ',' << r.seed << ',' << r.status << ',' << r.time_s << ',' << opt(r.depth_mm) << ','
-        << opt(r.goal_clearance_mm) << ',' << opt(r.min_clearance_mm) << ",\"" << reason << "\"\n";
-  }
-  BenchmarkExperiment experiment;
-  experiment.name = study.name;
-  experiment.start_time = started_at;
-  experiment.seed = study.parameters.seed;
-  experiment.runs_per_stack = settings.runs;
-  experiment.total_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  experiment.setup = "study " + study.name + " (" + study.file.string() + ")\nstacks";
-  for (const StackName& stack : stacks) experiment.setup += " " + stack.label();
-  std::ostringstream benchmark_log;
-  writeOmplBenchmarkLog(benchmark_log, experiment, labels, rows);
-
-  const json comparison = {{"study", study.name}, {"stacks", table}, {"runs", runs}};
+  const RunsTable runs = runsTable(p.rows, settings.output_dir);
+  const std::string benchmark_log = benchmarkLog(study, settings, started_at, started, stacks, p.rows);
+  const json comparison = {{"study", study.name}, {"stacks", table}, {"runs", runs.runs}};
   stopIfAsked("compare, before its table");
   finishCompareFolder(folder,
                       {{"comparison.json", comparison.dump(2) + "\n"},
-                       {"comparison.csv", csv.str()},
-                       {"comparison.log", benchmark_log.str()},
+                       {"comparison.csv", runs.csv},
+                       {"comparison.log", benchmark_log},
                        {"comparison.html", comparisonHtml(comparison)}},
-                      run_folders);
-
-  if (log) {
-    std::ostringstream out;
-    out << std::left << std::setw(24) << "stack" << std::setw(10) << "success" << std::setw(26) << "time s [min, max]"
-        << std::setw(26) << "depth mm" << std::setw(26) << "goal clearance mm" << "min clearance mm\n";
-    for (const json& t : table) {
-      out << std::setw(24) << t["stack"].get<std::string>() << std::setw(10)
-          << (std::to_string(t["successes"].get<int>()) + "/" + std::to_string(t["runs"].get<int>())) << std::setw(26)
-          << cell(t["time_s"], 3) << std::setw(26) << cell(t["insertion_depth"], 1) << std::setw(26)
-          << cell(t["goal_clearance"], 2) << cell(t["min_clearance"], 2) << "\n";
-    }
-    *log << out.str() << "table: " << (settings.output_dir / "comparison.json").string()
-         << ", comparison.csv, comparison.html; OMPL benchmark log: comparison.log\n";
-  }
+                      runs.folders);
+  if (log) printTable(*log, table, settings.output_dir);
 }
 
 }  // namespace narrowgap
