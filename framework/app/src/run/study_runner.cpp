@@ -109,6 +109,101 @@ void printSummary(std::ostream& log, const Study& study, const PreparedStudy& pr
 
 void validateStudy(const Study& study, const PluginRegistry& registry) { prepareStudy(study, registry); }
 
+namespace {
+
+// The sphere path's request for `side`: from the fingertip at q_I to p_G,
+// inside the workspace and the hand's reach.
+PathRequest spherePathRequest(const Study& study, const PreparedStudy& prepared, Side side,
+                              const Eigen::VectorXd& q_I, const ReachBall& reach) {
+  PathRequest request;
+  request.start_W = fingertip(*prepared.model, side, q_I);
+  request.goal_W = study.task.goal_mm;
+  request.sphere_radius_mm = 0.5 * study.parameters.sphere_diameter_mm;
+  request.preferred_clearance_mm = study.parameters.preferred_clearance_mm;
+  request.bounds = prepared.scene->workspace;
+  request.seed = study.parameters.seed;
+  request.reach_center_W = reach.center_W;
+  request.reach_radius_mm = reach.radius_mm;
+  // The planners stop on budgets of iterations; this only guards against a runaway one.
+  request.time_limit_s = kSpherePathGuardS;
+  return request;
+}
+
+// planInsertion for one hand on its resampled sphere path, with the angle
+// bar and the stop of an interrupt.
+HandPlan planHand(const Study& study, PreparedStudy& prepared, const RunSettings& settings, Side side,
+                  const Eigen::VectorXd& q_I, const std::vector<Eigen::Vector3d>& waypoints) {
+  InsertionInputs inputs;
+  inputs.parameters = study.parameters;
+  inputs.gap = study.task.gap;
+  inputs.foot_lock = study.manikin.foot_lock;
+  inputs.yaw_deg = study.manikin.yaw_deg;
+  inputs.model = prepared.model;
+  inputs.scene = prepared.scene;
+  inputs.backends = &prepared.backends;
+  inputs.stop_requested = [] { return interruptRequested(); };
+  inputs.side = side;
+  inputs.q_I = q_I;
+  inputs.waypoints = waypoints;
+  std::ostream* progress = settings.quiet ? nullptr : settings.progress;
+  ProgressBar bar(progress, settings.progress_terminal, settings.progress_label + sideName(side) + " hand, wrist angles");
+  if (progress) inputs.progress = [&bar](int done, int all) { bar.update(done, all); };
+  try {
+    return planInsertion(inputs);
+  } catch (const InsertionStopped& stopped) {
+    throwIfInterrupted(stopped.stage());
+    throw;
+  }
+}
+
+void addStageTimes(StageTimes& sum, const StageTimes& t) {
+  sum.trace_s += t.trace_s;
+  sum.sampling_s += t.sampling_s;
+  sum.insertion_s += t.insertion_s;
+  sum.improvement_s += t.improvement_s;
+  sum.search_wall_s += t.search_wall_s;
+}
+
+// One hand's way through: q_I, its reach, the sphere path, the insertion.
+// Appends the plan to the record, or why there is none to `reasons`.
+void runHand(const Study& study, PreparedStudy& prepared, const RunSettings& settings, Side side, RunRecord& record,
+             std::vector<std::string>& reasons, double& path_time, StageTimes& stage_sum) {
+  std::string why;
+  const auto q_I = initialConfiguration(study, prepared, side, &why);
+  if (!q_I) {
+    reasons.push_back(why);
+    return;
+  }
+  record.q_I[side] = *q_I;
+  // The hand's reach bounds the sphere path; a goal outside it needs no search.
+  const ReachBall reach = handReach(*prepared.model, side, *q_I, study.manikin.foot_lock);
+  record.reach[side] = reach;
+  if (!reach.contains(study.task.goal_mm)) {
+    reasons.push_back(outOfReach(side, reach, study.task.goal_mm));
+    return;
+  }
+  const PathRequest request = spherePathRequest(study, prepared, side, *q_I, reach);
+  const auto path_start = Clock::now();
+  PathResult path = prepared.backends.planner->plan(request, *prepared.backends.collision);
+  throwIfInterrupted("the sphere path's planning");
+  path_time += secondsSince(path_start);
+  const bool solved = path.solved();
+  record.sphere_paths[side] = path;
+  if (!solved) {
+    reasons.push_back(std::string("no path for the sphere S from the ") + sideName(side) + " fingertip to p_G: " +
+                      pathStatusName(path.status) + (path.message.empty() ? "" : " (" + path.message + ")"));
+    record.waypoints[side] = {};
+    return;
+  }
+  record.waypoints[side] = resampleByArcLength(path.waypoints_W, study.parameters.waypoint_spacing_mm);
+  HandPlan plan = planHand(study, prepared, settings, side, *q_I, record.waypoints[side]);
+  addStageTimes(stage_sum, plan.times);
+  if (!plan.success()) reasons.push_back(std::string(sideName(side)) + " hand: " + plan.reason);
+  record.hands.push_back(std::move(plan));
+}
+
+}  // namespace
+
 RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const RunSettings& settings) {
   const auto start = Clock::now();
   PreparedStudy prepared = prepareStudy(study, registry);
@@ -120,77 +215,7 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
   std::vector<std::string> reasons;
   double path_time = 0.0;
   StageTimes stage_sum;
-  for (Side side : prepared.hands) {
-    std::string why;
-    const auto q_I = initialConfiguration(study, prepared, side, &why);
-    if (!q_I) {
-      reasons.push_back(why);
-      continue;
-    }
-    record.q_I[side] = *q_I;
-    // The hand's reach bounds the sphere path; a goal outside it needs no search.
-    const ReachBall reach = handReach(*prepared.model, side, *q_I, study.manikin.foot_lock);
-    record.reach[side] = reach;
-    if (!reach.contains(study.task.goal_mm)) {
-      reasons.push_back(outOfReach(side, reach, study.task.goal_mm));
-      continue;
-    }
-    PathRequest request;
-    request.start_W = fingertip(*prepared.model, side, *q_I);
-    request.goal_W = study.task.goal_mm;
-    request.sphere_radius_mm = 0.5 * study.parameters.sphere_diameter_mm;
-    request.preferred_clearance_mm = study.parameters.preferred_clearance_mm;
-    request.bounds = prepared.scene->workspace;
-    request.seed = study.parameters.seed;
-    request.reach_center_W = reach.center_W;
-    request.reach_radius_mm = reach.radius_mm;
-    // The planners stop on budgets of iterations; this only guards against a runaway one.
-    request.time_limit_s = kSpherePathGuardS;
-    const auto path_start = Clock::now();
-    PathResult path = prepared.backends.planner->plan(request, *prepared.backends.collision);
-    throwIfInterrupted("the sphere path's planning");
-    path_time += secondsSince(path_start);
-    const bool solved = path.solved();
-    record.sphere_paths[side] = path;
-    if (!solved) {
-      reasons.push_back(std::string("no path for the sphere S from the ") + sideName(side) + " fingertip to p_G: " +
-                        pathStatusName(path.status) + (path.message.empty() ? "" : " (" + path.message + ")"));
-      record.waypoints[side] = {};
-      continue;
-    }
-    record.waypoints[side] = resampleByArcLength(path.waypoints_W, study.parameters.waypoint_spacing_mm);
-
-    InsertionInputs inputs;
-    inputs.parameters = study.parameters;
-    inputs.gap = study.task.gap;
-    inputs.foot_lock = study.manikin.foot_lock;
-    inputs.yaw_deg = study.manikin.yaw_deg;
-    inputs.model = prepared.model;
-    inputs.scene = prepared.scene;
-    inputs.backends = &prepared.backends;
-    inputs.stop_requested = [] { return interruptRequested(); };
-    inputs.side = side;
-    inputs.q_I = *q_I;
-    inputs.waypoints = record.waypoints[side];
-    std::ostream* progress = settings.quiet ? nullptr : settings.progress;
-    ProgressBar bar(progress, settings.progress_terminal,
-                    settings.progress_label + sideName(side) + " hand, wrist angles");
-    if (progress) inputs.progress = [&bar](int done, int all) { bar.update(done, all); };
-    HandPlan plan;
-    try {
-      plan = planInsertion(inputs);
-    } catch (const InsertionStopped& stopped) {
-      throwIfInterrupted(stopped.stage());
-      throw;
-    }
-    stage_sum.trace_s += plan.times.trace_s;
-    stage_sum.sampling_s += plan.times.sampling_s;
-    stage_sum.insertion_s += plan.times.insertion_s;
-    stage_sum.improvement_s += plan.times.improvement_s;
-    stage_sum.search_wall_s += plan.times.search_wall_s;
-    if (!plan.success()) reasons.push_back(std::string(sideName(side)) + " hand: " + plan.reason);
-    record.hands.push_back(std::move(plan));
-  }
+  for (Side side : prepared.hands) runHand(study, prepared, settings, side, record, reasons, path_time, stage_sum);
   for (std::size_t h = 0; h < record.hands.size(); ++h) {
     if (record.chosen < 0 || betterPlan(record.hands[h], record.hands[record.chosen])) record.chosen = static_cast<int>(h);
   }
