@@ -201,67 +201,48 @@ void addViews(OutputFiles& files, const Study& study, const PreparedStudy& prepa
   files.emplace_back("result.glb", glbFile(gltf));
 }
 
-}  // namespace
-
-json resultJson(const Study& study, const PreparedStudy& prepared, const RunRecord& record) {
-  const ManikinModel& model = *prepared.model;
-  auto world = prepared.backends.collision->clone();
-  PoseEvaluator eval(prepared.model, *world);
-
-  json out = {{"study", study.name}, {"status", record.status}, {"success", record.status == "success"}};
-  if (!record.reason.empty()) out["reason"] = record.reason;
-  const StackInfo& s = prepared.stack;
-  out["stack"] = {{"collision", {{"name", s.collision}, {"version", s.collision_version}}},
-                  {"ik", {{"name", s.ik}, {"version", s.ik_version}}},
-                  {"planner", {{"name", s.planner}, {"version", s.planner_version}}}};
-  out["parameters"] = parametersJson(study.parameters);
-
-  const HandPlan* chosen = record.chosen >= 0 ? &record.hands[record.chosen] : nullptr;
-  const Side side = chosen ? chosen->side : prepared.hands.front();
-  out["hand"] = sideName(side);
-  if (chosen) {
-    json summary = handSummary(study, model, *chosen, &eval);
-    for (auto it = summary.begin(); it != summary.end(); ++it) {
-      if (it.key() != "status" && it.key() != "success" && it.key() != "reason" && it.key() != "hand") out[it.key()] = *it;
-    }
-    out["angles"] = anglesJson(*chosen);
-    json alternatives = json::array();
-    for (const Motion& m : chosen->alternatives) {
-      alternatives.push_back({{"theta", m.theta_deg},
-                              {"success", m.success()},
-                              {"insertion_depth", m.insertion_depth_mm},
-                              {"goal_clearance", m.goal_clearance_mm},
-                              {"min_signed_distance", m.min_signed_distance_mm},
-                              {"collision_free", m.collision_free},
-                              {"self_collision_free", m.self_collision_free},
-                              {"neg_dist_sum", m.neg_dist_sum},
-                              {"goal_configuration", configurationJson(model, m.configurations.back())}});
-    }
-    out["alternatives"] = alternatives;
-    if (!chosen->alternatives.empty()) {
-      const Eigen::VectorXd& q_goal = chosen->alternatives.front().configurations.back();
-      out["goal_configuration"] = configurationJson(model, q_goal);
-      out["goal_geometry"] = geometryJson(model, q_goal);
-    }
-    out["counts"] = {{"ik_solves", chosen->counters.ik_solves},
-                     {"ik_failures", chosen->counters.ik_failures},
-                     {"hand_sweeps", chosen->counters.hand_sweeps},
-                     {"distance_queries", chosen->counters.distance_queries},
-                     {"segment_tests", chosen->counters.segment_tests}};
-  } else {
-    for (const char* key : {"best_theta", "insertion_depth", "min_signed_distance", "goal_clearance"}) out[key] = nullptr;
-    out["angles"] = json::array();
-    out["alternatives"] = json::array();
+// The best few motions of the chosen hand, each by its goal configuration.
+json alternativesJson(const ManikinModel& model, const HandPlan& chosen) {
+  json alternatives = json::array();
+  for (const Motion& m : chosen.alternatives) {
+    alternatives.push_back({{"theta", m.theta_deg},
+                            {"success", m.success()},
+                            {"insertion_depth", m.insertion_depth_mm},
+                            {"goal_clearance", m.goal_clearance_mm},
+                            {"min_signed_distance", m.min_signed_distance_mm},
+                            {"collision_free", m.collision_free},
+                            {"self_collision_free", m.self_collision_free},
+                            {"neg_dist_sum", m.neg_dist_sum},
+                            {"goal_configuration", configurationJson(model, m.configurations.back())}});
   }
-  if (!out.contains("goal_configuration")) {
-    out["goal_configuration"] = nullptr;
-    out["goal_geometry"] = json::array();
+  return alternatives;
+}
+
+// The chosen hand's plan at the top level of result.json: its summary (but
+// the run's own status, reason and hand), angles, alternatives, goal and counts.
+void addChosenPlan(json& out, const Study& study, const ManikinModel& model, const HandPlan& chosen,
+                   PoseEvaluator& eval) {
+  json summary = handSummary(study, model, chosen, &eval);
+  for (auto it = summary.begin(); it != summary.end(); ++it) {
+    if (it.key() != "status" && it.key() != "success" && it.key() != "reason" && it.key() != "hand") out[it.key()] = *it;
   }
-  if (record.hands.size() > 1) {
-    json hands = json::object();
-    for (const HandPlan& h : record.hands) hands[sideName(h.side)] = handSummary(study, model, h, &eval);
-    out["hands"] = hands;
+  out["angles"] = anglesJson(chosen);
+  out["alternatives"] = alternativesJson(model, chosen);
+  if (!chosen.alternatives.empty()) {
+    const Eigen::VectorXd& q_goal = chosen.alternatives.front().configurations.back();
+    out["goal_configuration"] = configurationJson(model, q_goal);
+    out["goal_geometry"] = geometryJson(model, q_goal);
   }
+  out["counts"] = {{"ik_solves", chosen.counters.ik_solves},
+                   {"ik_failures", chosen.counters.ik_failures},
+                   {"hand_sweeps", chosen.counters.hand_sweeps},
+                   {"distance_queries", chosen.counters.distance_queries},
+                   {"segment_tests", chosen.counters.segment_tests}};
+}
+
+// The hand's sphere path, and the reach bound it was planned within.
+void addSpherePath(json& out, const Study& study, const ManikinModel& model, const RunRecord& record, Side side,
+                   PoseEvaluator& eval) {
   const auto path = record.sphere_paths.find(side);
   if (path != record.sphere_paths.end()) {
     json waypoints = json::array();
@@ -286,6 +267,43 @@ json resultJson(const Study& study, const PreparedStudy& prepared, const RunReco
     sphere_path["reach_bound"] = {{"center", vec(r.center_W)}, {"radius", r.radius_mm}, {"arm", r.arm_mm},
                                   {"trunk", r.trunk_mm},       {"lean", r.lean_mm},     {"goal_inside", r.contains(study.task.goal_mm)}};
   }
+}
+
+}  // namespace
+
+json resultJson(const Study& study, const PreparedStudy& prepared, const RunRecord& record) {
+  const ManikinModel& model = *prepared.model;
+  auto world = prepared.backends.collision->clone();
+  PoseEvaluator eval(prepared.model, *world);
+
+  json out = {{"study", study.name}, {"status", record.status}, {"success", record.status == "success"}};
+  if (!record.reason.empty()) out["reason"] = record.reason;
+  const StackInfo& s = prepared.stack;
+  out["stack"] = {{"collision", {{"name", s.collision}, {"version", s.collision_version}}},
+                  {"ik", {{"name", s.ik}, {"version", s.ik_version}}},
+                  {"planner", {{"name", s.planner}, {"version", s.planner_version}}}};
+  out["parameters"] = parametersJson(study.parameters);
+
+  const HandPlan* chosen = record.chosen >= 0 ? &record.hands[record.chosen] : nullptr;
+  const Side side = chosen ? chosen->side : prepared.hands.front();
+  out["hand"] = sideName(side);
+  if (chosen) {
+    addChosenPlan(out, study, model, *chosen, eval);
+  } else {
+    for (const char* key : {"best_theta", "insertion_depth", "min_signed_distance", "goal_clearance"}) out[key] = nullptr;
+    out["angles"] = json::array();
+    out["alternatives"] = json::array();
+  }
+  if (!out.contains("goal_configuration")) {
+    out["goal_configuration"] = nullptr;
+    out["goal_geometry"] = json::array();
+  }
+  if (record.hands.size() > 1) {
+    json hands = json::object();
+    for (const HandPlan& h : record.hands) hands[sideName(h.side)] = handSummary(study, model, h, &eval);
+    out["hands"] = hands;
+  }
+  addSpherePath(out, study, model, record, side, eval);
   json timing = json::object();
   for (const auto& [stage, seconds] : record.timing_s) timing[stage] = seconds;
   out["timing"] = timing;
