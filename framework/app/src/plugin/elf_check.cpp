@@ -123,16 +123,9 @@ std::uint64_t tableBytes(std::uint64_t count, std::uint64_t entry) {
 // More sections than any linker writes; refusing them bounds what is read.
 constexpr std::uint64_t kMaxSections = std::uint64_t{1} << 20;
 
-}  // namespace
-
-std::optional<std::string> elfRefusalReason(const std::filesystem::path& path) {
-  const File file(path);
-  if (file.fd() < 0) return "cannot open: " + std::string(std::strerror(errno));
-  struct stat st {};
-  if (::fstat(file.fd(), &st) != 0) return "cannot read its size: " + std::string(std::strerror(errno));
-  if (!S_ISREG(st.st_mode)) return std::string("not a regular file");
-  const auto size = static_cast<std::uint64_t>(st.st_size);
-
+// The ELF identification: the magic number, then a class, byte order and
+// version this host loads.
+std::optional<std::string> identRefusal(const File& file, std::uint64_t size) {
   unsigned char ident[EI_NIDENT] = {};
   if (size < SELFMAG || !file.readAt(ident, SELFMAG, 0) || std::memcmp(ident, ELFMAG, SELFMAG) != 0) {
     return "not an ELF shared library (no ELF magic number at its start; " + bytes(size) + ")";
@@ -152,8 +145,11 @@ std::optional<std::string> elfRefusalReason(const std::filesystem::path& path) {
            (kHostData == ELFDATA2LSB ? "little-endian" : "big-endian");
   }
   if (ident[EI_VERSION] != EV_CURRENT) return "unknown ELF version " + std::to_string(ident[EI_VERSION]);
+  return std::nullopt;
+}
 
-  Ehdr eh{};
+// The ELF header, read into `eh`: a shared library for this host's machine.
+std::optional<std::string> headerRefusal(const File& file, std::uint64_t size, Ehdr& eh) {
   if (size < sizeof eh || !file.readAt(&eh, sizeof eh, 0)) {
     return "truncated ELF file: " + bytes(size) + ", shorter than an ELF header (" + bytes(sizeof eh) + ")";
   }
@@ -163,32 +159,40 @@ std::optional<std::string> elfRefusalReason(const std::filesystem::path& path) {
     return "built for " + machineName(eh.e_machine) + "; this host is " + machineName(host);
   }
   if (eh.e_ehsize != sizeof(Ehdr)) return "corrupt ELF header: header size " + std::to_string(eh.e_ehsize);
+  return std::nullopt;
+}
 
-  // The section header table (optional for the loader, but a library built
-  // by a linker has one, at the end of the file: the first thing a cut loses).
+// The section header table, read into `sections` (optional for the loader,
+// but a library built by a linker has one, at the end of the file: the first
+// thing a cut loses).
+std::optional<std::string> readSections(const File& file, std::uint64_t size, const Ehdr& eh,
+                                        std::vector<Shdr>& sections) {
   std::uint64_t section_count = eh.e_shnum;
-  std::vector<Shdr> sections;
-  if (eh.e_shoff != 0) {
-    if (eh.e_shentsize != sizeof(Shdr)) return "corrupt ELF header: section header size " + std::to_string(eh.e_shentsize);
-    if (section_count == 0) {  // extended numbering: the count is in section 0
-      Shdr first{};
-      if (!tableFits(eh.e_shoff, 1, sizeof(Shdr), size) || !file.readAt(&first, sizeof first, eh.e_shoff)) {
-        return truncated("the section header table", endOf(eh.e_shoff, sizeof(Shdr)), size);
-      }
-      section_count = first.sh_size;
+  if (eh.e_shoff == 0) return std::nullopt;
+  if (eh.e_shentsize != sizeof(Shdr)) return "corrupt ELF header: section header size " + std::to_string(eh.e_shentsize);
+  if (section_count == 0) {  // extended numbering: the count is in section 0
+    Shdr first{};
+    if (!tableFits(eh.e_shoff, 1, sizeof(Shdr), size) || !file.readAt(&first, sizeof first, eh.e_shoff)) {
+      return truncated("the section header table", endOf(eh.e_shoff, sizeof(Shdr)), size);
     }
-    if (!tableFits(eh.e_shoff, section_count, sizeof(Shdr), size)) {
-      return truncated("the section header table (" + std::to_string(section_count) + " entries)",
-                       endOf(eh.e_shoff, tableBytes(section_count, sizeof(Shdr))), size);
-    }
-    if (section_count > kMaxSections) return "corrupt ELF file: " + std::to_string(section_count) + " sections";
-    sections.resize(section_count);
-    if (!file.readAt(sections.data(), section_count * sizeof(Shdr), eh.e_shoff)) {
-      return std::string("cannot read the section header table");
-    }
+    section_count = first.sh_size;
   }
+  if (!tableFits(eh.e_shoff, section_count, sizeof(Shdr), size)) {
+    return truncated("the section header table (" + std::to_string(section_count) + " entries)",
+                     endOf(eh.e_shoff, tableBytes(section_count, sizeof(Shdr))), size);
+  }
+  if (section_count > kMaxSections) return "corrupt ELF file: " + std::to_string(section_count) + " sections";
+  sections.resize(section_count);
+  if (!file.readAt(sections.data(), section_count * sizeof(Shdr), eh.e_shoff)) {
+    return std::string("cannot read the section header table");
+  }
+  return std::nullopt;
+}
 
-  // The program headers: what the loader maps.
+// The program headers: what the loader maps, inside the file, with at least
+// one loadable and one dynamic segment.
+std::optional<std::string> segmentsRefusal(const File& file, std::uint64_t size, const Ehdr& eh,
+                                           const std::vector<Shdr>& sections) {
   std::uint64_t segment_count = eh.e_phnum;
   if (segment_count == PN_XNUM) {
     if (sections.empty()) return std::string("corrupt ELF header: extended program header count without sections");
@@ -221,7 +225,11 @@ std::optional<std::string> elfRefusalReason(const std::filesystem::path& path) {
   }
   if (!loadable) return std::string("no loadable segment");
   if (!dynamic) return std::string("not a shared library: no dynamic segment");
+  return std::nullopt;
+}
 
+// Every section with bytes in the file lies inside it.
+std::optional<std::string> sectionsRefusal(const std::vector<Shdr>& sections, std::uint64_t size) {
   for (std::size_t i = 1; i < sections.size(); ++i) {
     const Shdr& s = sections[i];
     if (s.sh_type == SHT_NOBITS || s.sh_type == SHT_NULL) continue;
@@ -232,6 +240,28 @@ std::optional<std::string> elfRefusalReason(const std::filesystem::path& path) {
     }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+// The checks in the order a reader of the file meets them, the first
+// refusal winning: the identification, the header, the sections' table, the
+// segments, then the sections themselves.
+std::optional<std::string> elfRefusalReason(const std::filesystem::path& path) {
+  const File file(path);
+  if (file.fd() < 0) return "cannot open: " + std::string(std::strerror(errno));
+  struct stat st {};
+  if (::fstat(file.fd(), &st) != 0) return "cannot read its size: " + std::string(std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) return std::string("not a regular file");
+  const auto size = static_cast<std::uint64_t>(st.st_size);
+
+  if (auto refusal = identRefusal(file, size)) return refusal;
+  Ehdr eh{};
+  if (auto refusal = headerRefusal(file, size, eh)) return refusal;
+  std::vector<Shdr> sections;
+  if (auto refusal = readSections(file, size, eh, sections)) return refusal;
+  if (auto refusal = segmentsRefusal(file, size, eh, sections)) return refusal;
+  return sectionsRefusal(sections, size);
 }
 
 }  // namespace narrowgap::detail
