@@ -1,5 +1,6 @@
 // PLY: ASCII, binary little- and big-endian; vertex x, y, z and face vertex_indices, other elements skipped.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string_view>
 
@@ -200,16 +201,15 @@ std::uint64_t minElementBytes(const PlyElement& e, PlyFormat format) {
   return bytes;
 }
 
-RawMesh plyMesh(const ReadContext& c) {
-  FileBytes bytes(c);
-  const PlyHeader h = readPlyHeader(c, bytes);
-
+// The vertex element and which of its properties are x, y and z; refused
+// when there is none, a coordinate is missing or it has too many vertices.
+const PlyElement& vertexElement(const ReadContext& c, const PlyHeader& h, std::array<int, 3>& xyz) {
   const PlyElement* vertex = nullptr;
   for (const auto& e : h.elements) {
     if (e.name == "vertex" && vertex == nullptr) vertex = &e;
   }
   if (vertex == nullptr) fail(c, 0, "expected a PLY vertex element, got none");
-  int xyz[3] = {-1, -1, -1};
+  xyz = {-1, -1, -1};
   for (std::size_t i = 0; i < vertex->properties.size(); ++i) {
     const auto& p = vertex->properties[i];
     for (int k = 0; k < 3; ++k) {
@@ -227,7 +227,12 @@ RawMesh plyMesh(const ReadContext& c) {
          "expected at most " + std::to_string(vertexLimit(c)) + " vertices (3 x limits.mesh_triangles), got " +
              std::to_string(vertex->count));
   }
-  // Every count against the bytes left after the header.
+  return *vertex;
+}
+
+// Every count against the bytes left after the header: a count the file
+// cannot hold is refused before anything is reserved for it.
+void checkCounts(const ReadContext& c, const PlyHeader& h, const FileBytes& bytes) {
   std::uint64_t least = 0;
   for (const auto& e : h.elements) {
     const std::uint64_t per = minElementBytes(e, h.format);
@@ -241,50 +246,71 @@ RawMesh plyMesh(const ReadContext& c) {
     }
     least += e.count * per;
   }
+}
+
+// One list property's values; a face's vertex indices land in `polygon`.
+void readList(const ReadContext& c, PlyValues& values, const PlyProperty& prop, bool indices,
+              std::uint64_t vertex_count, const std::string& what, std::vector<std::uint32_t>& polygon) {
+  const double n = values.next(prop.count_type, what);
+  if (!(n >= 0.0) || n > static_cast<double>(kMaxPolygonCorners) || n != std::floor(n)) {
+    fail(c, values.line(),
+         "expected a list length in [0, " + std::to_string(kMaxPolygonCorners) + "] in " + what + ", got " +
+             formatNumber(n));
+  }
+  for (std::uint64_t j = 0; j < static_cast<std::uint64_t>(n); ++j) {
+    const double v = values.next(prop.type, what);
+    if (!indices) continue;
+    if (!(v >= 0.0) || v >= static_cast<double>(vertex_count) || v != std::floor(v)) {
+      fail(c, values.line(),
+           "expected vertex indices below " + std::to_string(vertex_count) + ", got " + formatNumber(v) + " in " +
+               what);
+    }
+    polygon.push_back(static_cast<std::uint32_t>(v));
+  }
+}
+
+// Every instance of element `e`: the vertex element's x, y, z become
+// vertices, the face element's index lists polygons; the rest is read past.
+void readElement(const ReadContext& c, PlyValues& values, const PlyElement& e, const PlyElement& vertex,
+                 const std::array<int, 3>& xyz, RawMesh& out) {
+  const bool is_vertex = &e == &vertex;
+  const bool is_face = e.name == "face";
+  std::vector<std::uint32_t> polygon;
+  for (std::uint64_t i = 0; i < e.count; ++i) {
+    double p[3] = {0.0, 0.0, 0.0};
+    polygon.clear();
+    const int line = values.line() + 1;
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+      const PlyProperty& prop = e.properties[k];
+      const std::string what = e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
+      if (!prop.list) {
+        const double v = values.next(prop.type, what);
+        for (int a = 0; a < 3; ++a) {
+          if (is_vertex && static_cast<int>(k) == xyz[a]) p[a] = v;
+        }
+        continue;
+      }
+      const bool indices = is_face && (prop.name == "vertex_indices" || prop.name == "vertex_index");
+      readList(c, values, prop, indices, vertex.count, what, polygon);
+    }
+    if (is_vertex) addVertex(c, line, p[0], p[1], p[2], &out);
+    if (is_face) addPolygon(c, line, polygon, &out);
+  }
+}
+
+RawMesh plyMesh(const ReadContext& c) {
+  FileBytes bytes(c);
+  const PlyHeader h = readPlyHeader(c, bytes);
+  std::array<int, 3> xyz{};
+  const PlyElement& vertex = vertexElement(c, h, xyz);
+  checkCounts(c, h, bytes);
 
   RawMesh out;
-  out.vertices_mm.reserve(vertex->count);
+  out.vertices_mm.reserve(vertex.count);
   PlyValues values(c, bytes, h.format);
-  std::vector<std::uint32_t> polygon;
   for (const auto& e : h.elements) {
     if (e.properties.empty()) continue;  // nothing to read, whatever the count
-    const bool is_vertex = &e == vertex;
-    const bool is_face = e.name == "face";
-    for (std::uint64_t i = 0; i < e.count; ++i) {
-      double p[3] = {0.0, 0.0, 0.0};
-      polygon.clear();
-      const int line = values.line() + 1;
-      for (std::size_t k = 0; k < e.properties.size(); ++k) {
-        const PlyProperty& prop = e.properties[k];
-        const std::string what = e.name + " " + std::to_string(i) + " of " + std::to_string(e.count);
-        if (!prop.list) {
-          const double v = values.next(prop.type, what);
-          for (int a = 0; a < 3; ++a) {
-            if (is_vertex && static_cast<int>(k) == xyz[a]) p[a] = v;
-          }
-          continue;
-        }
-        const double n = values.next(prop.count_type, what);
-        if (!(n >= 0.0) || n > static_cast<double>(kMaxPolygonCorners) || n != std::floor(n)) {
-          fail(c, values.line(),
-               "expected a list length in [0, " + std::to_string(kMaxPolygonCorners) + "] in " + what + ", got " +
-                   formatNumber(n));
-        }
-        const bool indices = is_face && (prop.name == "vertex_indices" || prop.name == "vertex_index");
-        for (std::uint64_t j = 0; j < static_cast<std::uint64_t>(n); ++j) {
-          const double v = values.next(prop.type, what);
-          if (!indices) continue;
-          if (!(v >= 0.0) || v >= static_cast<double>(vertex->count) || v != std::floor(v)) {
-            fail(c, values.line(),
-                 "expected vertex indices below " + std::to_string(vertex->count) + ", got " + formatNumber(v) +
-                     " in " + what);
-          }
-          polygon.push_back(static_cast<std::uint32_t>(v));
-        }
-      }
-      if (is_vertex) addVertex(c, line, p[0], p[1], p[2], &out);
-      if (is_face) addPolygon(c, line, polygon, &out);
-    }
+    readElement(c, values, e, vertex, xyz, out);
   }
   return out;
 }
