@@ -62,6 +62,54 @@ LatticePath shortcut(const LatticePath& path, double preferred_mm, double slack_
   return out;
 }
 
+// The lattice search from start to goal, then, with refine_nodes, a second
+// search for more clearance near the first path. `how` says what was done.
+SearchResult searchPath(const PathRequest& request, const Options& options, const ClearanceFn& clearance,
+                        double c_start, double c_goal, Clock::time_point deadline, std::string& how) {
+  SearchInputs inputs;
+  inputs.request = &request;
+  inputs.start_clearance_mm = c_start;
+  inputs.goal_clearance_mm = c_goal;
+  inputs.heuristic_weight = options.search_heuristic_weight;
+  inputs.clearance_weight = options.search_clearance_weight;
+  inputs.max_nodes = static_cast<std::size_t>(options.max_nodes);
+  inputs.deadline = deadline;
+  SearchResult search = searchLattice(inputs, options, clearance);
+  if (search.outcome != SearchOutcome::kFound) return search;
+  how = "search: " + search.message;
+  if (options.refine_nodes > 0) {
+    // More clearance near the first path, within a node budget (repeatable) and the time left.
+    const LatticePath first = shortcut(search.path, 0.0, 0.0, clearance);
+    inputs.heuristic_weight = options.refine_heuristic_weight;
+    inputs.clearance_weight = options.clearance_weight;
+    // Worth a few times the first search, not more: where the first search
+    // was easy, a clearer path is rarely far.
+    inputs.max_nodes = std::min(static_cast<std::size_t>(options.refine_nodes),
+                                std::max<std::size_t>(kLeastRefineNodes, kRefineFactor * search.nodes));
+    inputs.tube_W = &first.points_W;
+    inputs.tube_radius_mm = options.refine_radius_mm;
+    SearchResult refined = searchLattice(inputs, options, clearance);
+    how += "; refinement: " + refined.message;
+    if (refined.outcome == SearchOutcome::kFound) search = std::move(refined);
+  }
+  return search;
+}
+
+// The path's waypoints, length and least clearance (between the waypoints
+// too, to the clearance tolerance) into `result`.
+void measurePath(const LatticePath& path, double end_clearance_mm, double tolerance_mm, const ClearanceFn& clearance,
+                 PathResult& result) {
+  result.waypoints_W = path.points_W;
+  result.length_mm = 0.0;
+  result.min_clearance_mm = end_clearance_mm;
+  for (std::size_t i = 1; i < path.points_W.size(); ++i) {
+    result.length_mm += (path.points_W[i] - path.points_W[i - 1]).norm();
+    result.min_clearance_mm =
+        std::min(result.min_clearance_mm, leastClearance(clearance, path.points_W[i - 1], path.clearances_mm[i - 1],
+                                                         path.points_W[i], path.clearances_mm[i], tolerance_mm));
+  }
+}
+
 }  // namespace
 
 GridPlanner::GridPlanner(const narrowgap::PlannerSetup& /*setup*/, const narrowgap::PluginOptions& options)
@@ -118,49 +166,19 @@ PathResult GridPlanner::plan(const PathRequest& request, narrowgap::CollisionWor
     path.clearances_mm = {c_start, c_goal};
     how = "straight segment";
   } else {
-    SearchInputs inputs;
-    inputs.request = &request;
-    inputs.start_clearance_mm = c_start;
-    inputs.goal_clearance_mm = c_goal;
-    inputs.heuristic_weight = options_.search_heuristic_weight;
-    inputs.clearance_weight = options_.search_clearance_weight;
-    inputs.max_nodes = static_cast<std::size_t>(options_.max_nodes);
-    inputs.deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s));
-    SearchResult search = searchLattice(inputs, options_, clearance);
+    SearchResult search = searchPath(request, options_, clearance, c_start, c_goal,
+                                     t0 + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(time_limit_s)),
+                                     how);
     if (search.outcome == SearchOutcome::kTooLarge) return finish(PathStatus::kFailed, search.message);
     if (search.outcome != SearchOutcome::kFound) return finish(PathStatus::kNoPath, "no path: " + search.message);
-    how = "search: " + search.message;
-    if (options_.refine_nodes > 0) {
-      // More clearance near the first path, within a node budget (repeatable) and the time left.
-      const LatticePath first = shortcut(search.path, 0.0, 0.0, clearance);
-      inputs.heuristic_weight = options_.refine_heuristic_weight;
-      inputs.clearance_weight = options_.clearance_weight;
-      // Worth a few times the first search, not more: where the first search
-      // was easy, a clearer path is rarely far.
-      inputs.max_nodes = std::min(static_cast<std::size_t>(options_.refine_nodes),
-                                  std::max<std::size_t>(kLeastRefineNodes, kRefineFactor * search.nodes));
-      inputs.tube_W = &first.points_W;
-      inputs.tube_radius_mm = options_.refine_radius_mm;
-      SearchResult refined = searchLattice(inputs, options_, clearance);
-      how += "; refinement: " + refined.message;
-      if (refined.outcome == SearchOutcome::kFound) search = std::move(refined);
-    }
     path = options_.shortcut ? shortcut(search.path, request.preferred_clearance_mm, options_.shortcut_slack_mm,
                                         clearance)
                              : std::move(search.path);
     how += "; " + std::to_string(path.points_W.size()) + " waypoints after shortcuts";
   }
 
-  result.waypoints_W = path.points_W;
-  result.length_mm = 0.0;
-  result.min_clearance_mm = std::min(c_start, c_goal);
-  for (std::size_t i = 1; i < path.points_W.size(); ++i) {
-    result.length_mm += (path.points_W[i] - path.points_W[i - 1]).norm();
-    result.min_clearance_mm = std::min(
-        result.min_clearance_mm, leastClearance(clearance, path.points_W[i - 1], path.clearances_mm[i - 1],
-                                                path.points_W[i], path.clearances_mm[i],
-                                                options_.clearance_tolerance_mm));
-  }
+  measurePath(path, std::min(c_start, c_goal), options_.clearance_tolerance_mm, clearance, result);
   return finish(PathStatus::kSolved, how);
 }
 
