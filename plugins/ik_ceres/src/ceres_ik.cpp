@@ -172,15 +172,16 @@ void CeresIk::runFinalStages(const IkProblem& problem, const IkWeights& weights,
 }
 
 IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
-  IkResult result;
   const ManikinModel& model = *model_;
   if (q.size() != model.dof() || !q.allFinite()) {
+    IkResult result;
     result.message = "warm start must hold " + std::to_string(model.dof()) + " finite values";
     return result;
   }
   IkLayout layout;
   std::string why;
   if (!IkLayout::make(model, problem, options_.self_collision_slots, layout, &why)) {
+    IkResult result;
     result.message = why;
     return result;
   }
@@ -192,7 +193,12 @@ IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
     const Link& link = model.links[free[k]];
     x_[k] = std::clamp(q[free[k]], link.lower, link.upper);
   }
+  Run run;
+  runStages(problem, run);
+  return makeResult(problem, run, q);
+}
 
+void CeresIk::runStages(const IkProblem& problem, Run& run) {
   IkWeights full;
   full.target_sqrt = std::sqrt(options_.target_weight);
   full.orientation_length_mm = options_.orientation_length_mm;
@@ -213,9 +219,8 @@ IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
   // when the warm start meets the targets), with long steps from a warm start
   // and damped ones from farther. While a target is missed, the final stages
   // follow from its answer.
-  Run run;
   run.budget = std::min(problem.max_iterations, options_.max_iterations);
-  if (!free.empty() && run.budget > 0) {
+  if (!cost_->layout().free.empty() && run.budget > 0) {
     measure(problem);
     const bool warm = errors_.position_mm <= options_.warm_start_position_mm &&
                       errors_.orientation_rad <= options_.warm_start_orientation_rad;
@@ -227,7 +232,12 @@ IkResult CeresIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
     }
   }
   stop_.problem = nullptr;
+}
 
+IkResult CeresIk::makeResult(const IkProblem& problem, const Run& run, Eigen::VectorXd& q) {
+  const ManikinModel& model = *model_;
+  const std::vector<int>& free = cost_->layout().free;
+  IkResult result;
   result.iterations = run.iterations;
   result.objective = run.objective;
   result.message = run.message;

@@ -89,6 +89,11 @@ class CeresIk final : public IkSolver {
   // The final stage, then up to twice more with blocking bounds pinned, in at
   // most `cap` iterations together.
   void runFinalStages(const IkProblem& problem, const IkWeights& weights, int cap, Run& run);
+  // The stages of one solve from the warm start at x_, within the budget.
+  void runStages(const IkProblem& problem, Run& run);
+  // The solve's answer from its stages: q (kept at the warm start after a
+  // numerical failure), the status and the errors at the answer.
+  IkResult makeResult(const IkProblem& problem, const Run& run, Eigen::VectorXd& q);
   // Measures the targets at x_ into errors_; true when all are met.
   bool measure(const IkProblem& problem);
   // Holds the joints at a bound that the cost pushes outward (a SubsetManifold);
