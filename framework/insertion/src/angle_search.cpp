@@ -153,8 +153,8 @@ std::optional<std::size_t> AngleSearch::chooseInsertionStart(double theta_rad, A
 // before it is kept).
 std::optional<std::string> AngleSearch::approachContact(const std::vector<Eigen::VectorXd>& trace) {
   for (std::size_t k = shared_length_; k < trace.size(); ++k) {
-    const StepDistances d = stepDistances(evaluator_, &trace[k - 1], trace[k], kApproachCheckStepMm, 0.0, 0.0,
-                                          opt_.self_contact_mm);
+    const StepDistances d =
+        stepDistances(evaluator_, &trace[k - 1], trace[k], kApproachCheckStepMm, 0.0, 0.0, opt_.self_contact_mm);
     if (d.obstacle_mm <= 0.0) {
       return "the " + shapePart(rigid_, model_, d.obstacle_contact.shape) + " touched '" +
              obstacleName(d.obstacle_contact.obstacle) + "' (" + mmText(-d.obstacle_mm) + " mm deep)";
@@ -258,8 +258,7 @@ std::optional<Eigen::VectorXd> AngleSearch::traceTo(std::size_t k_T, double thet
 // self-collision avoidance stays on always (the paper: IK keeps the RSS
 // models from intersecting).
 Eigen::VectorXd AngleSearch::predictManikinConfig(const Eigen::VectorXd& q_in, const Eigen::Vector3d& p_target,
-                                                  double theta_rad, bool colli_avoid,
-                                                  const Eigen::Matrix3d* R_target) {
+                                                  double theta_rad, bool colli_avoid, const Eigen::Matrix3d* R_target) {
   Eigen::VectorXd q = q_in;
   if (!R_target) q[hand_.wrist_rotation] = theta_rad;
   configureStep(base_problem_, hand_, p_target, R_target, colli_avoid, static_cast<int>(model_.body.shapes.size()),

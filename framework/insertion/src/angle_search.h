@@ -31,7 +31,7 @@ struct AngleCandidate {
   Eigen::Vector3d p_T = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_TS = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_NS = Eigen::Vector3d::Zero();
-  InsertionScore score;  // negDistSum and the least distance, of the insertion
+  InsertionScore score;           // negDistSum and the least distance, of the insertion
   std::size_t shared_length = 0;  // trace[0..shared_length) is the shared trace's start
 
   bool found() const { return !insertion.empty(); }
@@ -139,12 +139,11 @@ class AngleSearch {
 
   // The fingertip offsets v_I, v_M, v_R in the insertion orientation, or
   // nothing (report set) when a finger's own line already hits an obstacle.
-  std::optional<std::array<Eigen::Vector3d, 3>> fingerOffsets(const Eigen::VectorXd& q_T,
-                                                              const Eigen::Matrix3d& R_hold, AngleOutcome& out);
+  std::optional<std::array<Eigen::Vector3d, 3>> fingerOffsets(const Eigen::VectorXd& q_T, const Eigen::Matrix3d& R_hold,
+                                                              AngleOutcome& out);
   // Fig. 4, lines 17-22. False when a stop was requested.
-  bool drawValidSamples(const Eigen::Matrix3d& R_hold, const std::array<Eigen::Vector3d, 3>& v,
-                        std::mt19937_64& rng, std::normal_distribution<double>& shift, AngleOutcome& out,
-                        std::vector<ValidSample>& samples);
+  bool drawValidSamples(const Eigen::Matrix3d& R_hold, const std::array<Eigen::Vector3d, 3>& v, std::mt19937_64& rng,
+                        std::normal_distribution<double>& shift, AngleOutcome& out, std::vector<ValidSample>& samples);
   // Fig. 4, lines 24-32.
   void insertValidSamples(const Eigen::VectorXd& q_T, double theta_rad, const Eigen::Matrix3d& R_hold,
                           std::vector<ValidSample>& samples, AngleOutcome& out);

@@ -24,8 +24,7 @@ std::string shapePart(const RigidHand& hand, const ManikinModel& model, int shap
   for (std::size_t k = 0; k < hand.shapes.size(); ++k) {
     if (hand.shapes[k] == shape) return hand.part[k];
   }
-  return shape >= 0 && shape < static_cast<int>(model.body.shapes.size()) ? model.body.shapes[shape].link_name
-                                                                         : "body";
+  return shape >= 0 && shape < static_cast<int>(model.body.shapes.size()) ? model.body.shapes[shape].link_name : "body";
 }
 
 std::uint64_t angleSeed(std::uint64_t seed, Side side, int angle_index) {

@@ -14,8 +14,8 @@
 
 #include <Eigen/Geometry>
 
-#include "narrowgap/insertion/insertion_planner.h"
 #include "narrowgap/collision_world.h"
+#include "narrowgap/insertion/insertion_planner.h"
 #include "narrowgap/insertion/insertion_steps.h"
 
 namespace narrowgap::insertion_internal {

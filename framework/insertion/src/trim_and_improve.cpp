@@ -82,8 +82,7 @@ double dragAndSettle(AngleSearch& search, const InsertionInputs& in, const Angle
   };
   const std::vector<Eigen::VectorXd> dragged =
       dragToward(eval, hand.end_effector, m.configurations.back(), in.waypoints.back(),
-                 {opt.drag_step_mm, opt.drag_min_step_mm, opt.drag_max_step_mm, opt.drag_max_steps}, solve,
-                 stepFree);
+                 {opt.drag_step_mm, opt.drag_min_step_mm, opt.drag_max_step_mm, opt.drag_max_steps}, solve, stepFree);
   m.configurations.insert(m.configurations.end(), dragged.begin(), dragged.end());
   const Eigen::VectorXd q = m.configurations.back();
   const Eigen::Vector3d tip = eval.framePosition(q, hand.end_effector);
