@@ -1,13 +1,10 @@
 // Cost of one warm-started IK solve along a 1 mm trace, the common case of
-// the insertion planner, for the `ceres` and `gradient` plugins side by side: the right hand's end effector (position, or
-// full pose) and the locked right sole, with root + stance leg + spine + right
-// arm free, on every reference manikin of the IK conformance suite. The plugin
-// is loaded from its library file (each built in this tree). Collision avoidance: off; Eq. 3 over the
-// arm and hand shapes through the suite's closed-form world; the same through
-// the fcl plugin when the plugin host finds it. Counters: median and 90th
-// percentile microseconds per solve, mean iterations per solve. Solve times are
-// this thread's CPU time (the machines are shared; wall time there measures
-// the neighbours).
+// the insertion planner, for the `ceres` and `gradient` plugins side by side: the right hand's end effector (position,
+// or full pose) and the locked right sole, with root + stance leg + spine + right arm free, on every reference manikin
+// of the IK conformance suite. The plugin is loaded from its library file (each built in this tree). Collision
+// avoidance: off; Eq. 3 over the arm and hand shapes through the suite's closed-form world; the same through the fcl
+// plugin when the plugin host finds it. Counters: median and 90th percentile microseconds per solve, mean iterations
+// per solve. Solve times are this thread's CPU time (the machines are shared; wall time there measures the neighbours).
 //
 //   build/bin/ik_bench --benchmark_filter=default1755
 #include <benchmark/benchmark.h>
@@ -32,9 +29,12 @@ enum class Avoidance { kOff, kAnalytic, kFcl };
 
 const char* avoidanceName(Avoidance a) {
   switch (a) {
-    case Avoidance::kOff: return "off";
-    case Avoidance::kAnalytic: return "analytic";
-    case Avoidance::kFcl: return "fcl";
+    case Avoidance::kOff:
+      return "off";
+    case Avoidance::kAnalytic:
+      return "analytic";
+    case Avoidance::kFcl:
+      return "fcl";
   }
   return "?";
 }
@@ -83,7 +83,7 @@ std::unique_ptr<CollisionWorld> fclWorld(const std::shared_ptr<const ManikinMode
 }
 
 struct Backend {
-  const char* name;         // benchmark name prefix
+  const char* name;  // benchmark name prefix
   const char* plugin_file;
 };
 
@@ -95,8 +95,7 @@ void traceSolve(benchmark::State& state, const Backend& backend, const conforman
   const Eigen::VectorXd home = fixture.home(*model);
   IkSetup setup;
   setup.model = model;
-  std::unique_ptr<IkSolver> solver =
-      conformance::ikFactoryFromPlugin(backend.plugin_file)(setup, PluginOptions{});
+  std::unique_ptr<IkSolver> solver = conformance::ikFactoryFromPlugin(backend.plugin_file)(setup, PluginOptions{});
 
   // The trace's start: a reach ahead and up, solved and settled.
   const std::vector<int> free = conformance::stanceFreeJoints(*model, Side::kRight);
@@ -113,8 +112,8 @@ void traceSolve(benchmark::State& state, const Backend& backend, const conforman
   std::unique_ptr<CollisionWorld> world;
   const std::vector<SphereObstacle> balls = ballsBeside(*model, q);
   if (avoidance == Avoidance::kAnalytic) {
-    world = std::make_unique<conformance::AnalyticWorld>(std::shared_ptr<const BodyGeometry>(model, &model->body),
-                                                         balls);
+    world =
+        std::make_unique<conformance::AnalyticWorld>(std::shared_ptr<const BodyGeometry>(model, &model->body), balls);
   } else if (avoidance == Avoidance::kFcl) {
     world = fclWorld(model, balls);
     if (!world) {

@@ -31,14 +31,16 @@ std::string meshProblem(const TriangleMesh* mesh) {
 // What is wrong with an obstacle's shape, or empty when nothing is.
 std::string obstacleProblem(const Shape& shape) {
   switch (shape.type) {
-    case ShapeType::kBox: return positiveFinite(shape.size_mm) ? "" : "box sizes must be positive";
-    case ShapeType::kSphere: return positiveFinite(shape.radius_mm) ? "" : "radius must be positive";
+    case ShapeType::kBox:
+      return positiveFinite(shape.size_mm) ? "" : "box sizes must be positive";
+    case ShapeType::kSphere:
+      return positiveFinite(shape.radius_mm) ? "" : "radius must be positive";
     case ShapeType::kCylinder:
     case ShapeType::kCapsule:
-      return positiveFinite(shape.radius_mm) && positiveFinite(shape.length_mm)
-                 ? ""
-                 : "radius and length must be positive";
-    case ShapeType::kMesh: return meshProblem(shape.mesh.get());
+      return positiveFinite(shape.radius_mm) && positiveFinite(shape.length_mm) ? ""
+                                                                                : "radius and length must be positive";
+    case ShapeType::kMesh:
+      return meshProblem(shape.mesh.get());
   }
   return "unknown shape type";
 }
@@ -46,12 +48,14 @@ std::string obstacleProblem(const Shape& shape) {
 // What is wrong with a body shape, or empty when nothing is.
 std::string bodyShapeProblem(const Shape& shape) {
   switch (shape.type) {
-    case ShapeType::kSphere: return positiveFinite(shape.radius_mm) ? "" : "radius must be positive";
+    case ShapeType::kSphere:
+      return positiveFinite(shape.radius_mm) ? "" : "radius must be positive";
     case ShapeType::kCapsule:
       return positiveFinite(shape.radius_mm) && shape.length_mm >= 0.0 && std::isfinite(shape.length_mm)
                  ? ""
                  : "capsule radius must be positive, length not negative";
-    case ShapeType::kBox: return positiveFinite(shape.size_mm) ? "" : "box sizes must be positive";
+    case ShapeType::kBox:
+      return positiveFinite(shape.size_mm) ? "" : "box sizes must be positive";
     default:
       return std::string("body shapes must be spheres, capsules or boxes, got ") + shapeTypeName(shape.type);
   }

@@ -52,8 +52,8 @@ TEST(CliArguments, MissingStudyFileIsBadInputNamingTheFile) {
   ScratchDir dir;
   const std::string missing = (dir.path() / "no-such-study.yaml").string();
   for (const std::vector<std::string>& args : {std::vector<std::string>{"run", missing},
-                                              {"validate", missing},
-                                              {"compare", missing, "--stacks", "fcl/ceres/ompl"}}) {
+                                               {"validate", missing},
+                                               {"compare", missing, "--stacks", "fcl/ceres/ompl"}}) {
     const CliResult r = runCli(args);
     EXPECT_EQ(r.status, kBadInput) << args[0] << ": " << r.output;
     EXPECT_THAT(r.output, HasSubstr(missing + ": no such study file")) << args[0];

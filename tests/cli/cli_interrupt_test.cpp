@@ -23,8 +23,8 @@ fs::path defaultStudy() { return fs::path(NARROWGAP_SOURCE_DIR) / "configs" / "s
 // The paper's parameters with 91 roll angles, on one thread: seconds of
 // search after the first progress line, so the signal lands in the middle.
 std::vector<std::string> slowArgs(const std::string& command, const fs::path& out) {
-  std::vector<std::string> args = {command, defaultStudy().string(), "--out", out.string(), "--set",
-                                   "parameters.threads=1", "--set", "parameters.theta_step=2"};
+  std::vector<std::string> args = {command, defaultStudy().string(), "--out", out.string(),
+                                   "--set", "parameters.threads=1",  "--set", "parameters.theta_step=2"};
   if (command == "compare") args.insert(args.end(), {"--stacks", "fcl/gradient/ompl", "--runs", "2"});
   return args;
 }
@@ -89,9 +89,9 @@ TEST(CliInterrupt, CompareKeepsTheFinishedRunsAndWritesNoTable) {
   expectNoScratch(dir.path());
 
   // The next compare into the same folder is not refused: it is narrowgap's.
-  const CliResult again = runCli({"compare", defaultStudy().string(), "--stacks", "fcl/gradient/ompl", "--out",
-                                  out.string(), "--quiet", "--set", "parameters.theta_step=15", "--set",
-                                  "parameters.n1=4", "--set", "parameters.n2=40"});
+  const CliResult again =
+      runCli({"compare", defaultStudy().string(), "--stacks", "fcl/gradient/ompl", "--out", out.string(), "--quiet",
+              "--set", "parameters.theta_step=15", "--set", "parameters.n1=4", "--set", "parameters.n2=40"});
   EXPECT_EQ(again.status, 0) << again.output;
   EXPECT_TRUE(fs::exists(out / "comparison.json"));
 }

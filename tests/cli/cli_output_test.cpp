@@ -26,9 +26,19 @@ fs::path defaultStudy() { return fs::path(NARROWGAP_SOURCE_DIR) / "configs" / "s
 
 // A quick plan of the shipped study (under a second).
 std::vector<std::string> quickRun(const fs::path& out, std::vector<std::string> more = {}) {
-  std::vector<std::string> args = {"run",   defaultStudy().string(), "--out", out.string(), "--quiet",
-                                   "--set", "parameters.theta_step=15", "--set", "parameters.n1=4",
-                                   "--set", "parameters.n2=40",         "--set", "parameters.threads=2"};
+  std::vector<std::string> args = {"run",
+                                   defaultStudy().string(),
+                                   "--out",
+                                   out.string(),
+                                   "--quiet",
+                                   "--set",
+                                   "parameters.theta_step=15",
+                                   "--set",
+                                   "parameters.n1=4",
+                                   "--set",
+                                   "parameters.n2=40",
+                                   "--set",
+                                   "parameters.threads=2"};
   args.insert(args.end(), more.begin(), more.end());
   return args;
 }
@@ -67,8 +77,8 @@ TEST(CliOutput, ForceWritesBesideTheUsersFilesAndReplacesOnlyItsOwn) {
     const nlohmann::json marker = nlohmann::json::parse(readFile(out / ".narrowgap-result"));
     EXPECT_EQ(marker.at("kind"), "run");
     EXPECT_TRUE(marker.at("complete").get<bool>());
-    EXPECT_EQ(marker.at("files"), nlohmann::json({"result.json", "trajectory.csv", "study.effective.yaml",
-                                                  "report.html", "result.glb"}));
+    EXPECT_EQ(marker.at("files"),
+              nlohmann::json({"result.json", "trajectory.csv", "study.effective.yaml", "report.html", "result.glb"}));
     expectNoScratch(dir.path());
   }
   // Without --force the folder is now narrowgap's result with a file of the user's: written in place, kept.
@@ -200,7 +210,8 @@ TEST(CliOutput, SymbolicLinkToAFolderWithFilesIsRefused) {
   fs::create_directory_symlink(dir.path() / "gone", dir.path() / "dangling");
   const CliResult d = runCli(quickRun(dir.path() / "dangling"));
   EXPECT_EQ(d.status, kBadInput) << d.output;
-  EXPECT_THAT(d.output, HasSubstr("is a symbolic link to " + (dir.path() / "gone").string() + ", which does not exist"));
+  EXPECT_THAT(d.output,
+              HasSubstr("is a symbolic link to " + (dir.path() / "gone").string() + ", which does not exist"));
 }
 
 TEST(CliOutput, FolderOfAnotherProgramIsRefused) {
@@ -233,7 +244,8 @@ TEST(CliOutput, AFileGivenAsOutIsRefusedEvenWithForce) {
     EXPECT_THAT(r.output, HasSubstr(file.string() + ": is a file"));
     EXPECT_EQ(readFile(file), "pdf");
   }
-  const CliResult c = runCli({"compare", defaultStudy().string(), "--stacks", "fcl/ceres/ompl", "--out", file.string()});
+  const CliResult c =
+      runCli({"compare", defaultStudy().string(), "--stacks", "fcl/ceres/ompl", "--out", file.string()});
   EXPECT_EQ(c.status, kBadInput) << c.output;
   EXPECT_THAT(c.output, HasSubstr(file.string() + ": is a file"));
   EXPECT_EQ(readFile(file), "pdf");
@@ -258,10 +270,9 @@ TEST(CliOutput, CompareRefusesAFolderWithFilesAndMarksItsOwn) {
   const fs::path out = dir.path() / "cmp";
   fs::create_directories(out);
   std::ofstream(out / "keep.txt") << "mine";
-  const std::vector<std::string> args = {"compare", defaultStudy().string(), "--stacks", "fcl/ceres/ompl",
-                                         "--out",   out.string(),            "--quiet",  "--set",
-                                         "parameters.theta_step=15", "--set", "parameters.n1=4", "--set",
-                                         "parameters.n2=40"};
+  const std::vector<std::string> args = {
+      "compare", defaultStudy().string(),    "--stacks", "fcl/ceres/ompl",  "--out", out.string(),      "--quiet",
+      "--set",   "parameters.theta_step=15", "--set",    "parameters.n1=4", "--set", "parameters.n2=40"};
   const CliResult r = runCli(args);
   EXPECT_EQ(r.status, kBadInput) << r.output;
   EXPECT_THAT(r.output, HasSubstr("holds files narrowgap did not write (keep.txt)"));
@@ -313,8 +324,8 @@ TEST(CliOutput, SystemErrorsOnTheOutputSideAreBadInputWithThePathAndReason) {
   for (const Case& c : cases) {
     for (const std::string command : {"run", "compare"}) {
       std::vector<std::string> args = quickRun(c.out);
-      if (command == "compare") args = {"compare", defaultStudy().string(), "--stacks", "fcl/ceres/ompl", "--out",
-                                        c.out.string()};
+      if (command == "compare")
+        args = {"compare", defaultStudy().string(), "--stacks", "fcl/ceres/ompl", "--out", c.out.string()};
       const CliResult r = runCli(args);
       EXPECT_EQ(r.status, kBadInput) << command << " " << c.out << ": " << r.output;
       EXPECT_THAT(r.output, HasSubstr("error: " + c.out.string().substr(0, 40))) << command;

@@ -32,14 +32,16 @@ std::string fixtureFolder(int i) {
 
 TEST(CliPlugins, ListsPluginsFromNarrowgapPluginPathAndTheRefusedFilesWithReasons) {
   ScratchDir extra;
-  const std::string garbage =
-      extra.write("libnarrowgap_collision_text.so", "plain text pretending to be a plugin, long enough for an ELF header\n")
-          .string();
+  const std::string garbage = extra
+                                  .write("libnarrowgap_collision_text.so",
+                                         "plain text pretending to be a plugin, long enough for an ELF header\n")
+                                  .string();
   // A copy of a real plugin cut in half: dlopen of it used to kill the host with SIGBUS.
   std::ifstream real(fixtureFolder(0) + "/libnarrowgap_ik_dummy.so", std::ios::binary);
   const std::string bytes{std::istreambuf_iterator<char>(real), std::istreambuf_iterator<char>()};
   const std::string truncated = extra.write("libnarrowgap_ik_truncated.so", bytes.substr(0, bytes.size() / 2)).string();
-  const CliResult r = runCli({"plugins"}, {{"NARROWGAP_PLUGIN_PATH", fixturePluginPath() + ":" + extra.path().string()}});
+  const CliResult r =
+      runCli({"plugins"}, {{"NARROWGAP_PLUGIN_PATH", fixturePluginPath() + ":" + extra.path().string()}});
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("collision plugins:"));
   EXPECT_THAT(r.output, HasSubstr("ik plugins:"));

@@ -140,8 +140,8 @@ double pointTriangleDistance(const Vector3d& p, const Vector3d& a, const Vector3
   const double nn = n.squaredNorm();
   if (nn > 0.0) {
     const Vector3d q = p - n * (n.dot(p - a) / nn);
-    const bool inside = n.dot((b - a).cross(q - a)) >= 0.0 && n.dot((c - b).cross(q - b)) >= 0.0 &&
-                        n.dot((a - c).cross(q - c)) >= 0.0;
+    const bool inside =
+        n.dot((b - a).cross(q - a)) >= 0.0 && n.dot((c - b).cross(q - b)) >= 0.0 && n.dot((a - c).cross(q - c)) >= 0.0;
     if (inside) return (p - q).norm();
   }
   return std::min({pointSegmentDistance(p, a, b), pointSegmentDistance(p, b, c), pointSegmentDistance(p, c, a)});
@@ -301,7 +301,8 @@ std::vector<Eigen::Isometry3d> randomPoses(const BodyGeometry& body, const Aabb&
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     const Eigen::Quaterniond q(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
     X.linear() = q.normalized().toRotationMatrix();
-    for (int k = 0; k < 3; ++k) X.translation()[k] = region.min_mm[k] + unit(rng) * (region.max_mm[k] - region.min_mm[k]);
+    for (int k = 0; k < 3; ++k)
+      X.translation()[k] = region.min_mm[k] + unit(rng) * (region.max_mm[k] - region.min_mm[k]);
     poses.push_back(X);
   }
   return poses;
@@ -326,7 +327,8 @@ std::shared_ptr<SceneGeometry> makeTestScene(int triangles) {
   scene->obstacles.push_back({"knob", Shape::triangleMesh(ball), place(250.0, -150.0, 120.0, 0.0, Vector3d::UnitZ())});
   scene->obstacles.push_back({"pipe_a", Shape::capsule(15.0, 400.0), place(0.0, 180.0, 100.0, 1.5, Vector3d(0, 1, 0))});
   scene->obstacles.push_back({"pipe_b", Shape::capsule(12.0, 300.0), place(0.0, -180.0, 60.0, 1.2, Vector3d(1, 0, 0))});
-  scene->obstacles.push_back({"block", Shape::box(Vector3d(80.0, 60.0, 40.0)), place(200.0, 100.0, 0.0, 0.7, Vector3d(1, 1, 0))});
+  scene->obstacles.push_back(
+      {"block", Shape::box(Vector3d(80.0, 60.0, 40.0)), place(200.0, 100.0, 0.0, 0.7, Vector3d(1, 1, 0))});
   scene->obstacles.push_back({"bolt", Shape::sphere(20.0), place(-150.0, -120.0, 200.0, 0.0, Vector3d::UnitZ())});
   scene->workspace.min_mm = Vector3d(-400.0, -300.0, -150.0);
   scene->workspace.max_mm = Vector3d(400.0, 300.0, 350.0);

@@ -26,12 +26,13 @@ using detail::pose;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
-#define SKIP_WITHOUT_MESHES(world)                                              \
+#define SKIP_WITHOUT_MESHES(world) \
   if (!(world)->capabilities().meshes) GTEST_SKIP() << "backend has no meshes"
 
 std::shared_ptr<SceneGeometry> queryScene(bool meshes) {
   auto scene = std::make_shared<SceneGeometry>();
-  scene->obstacles.push_back({"box", Shape::box(Vector3d(100.0, 80.0, 60.0)), pose(Vector3d(0, 0, 0), 0.4, Vector3d(1, 1, 1))});
+  scene->obstacles.push_back(
+      {"box", Shape::box(Vector3d(100.0, 80.0, 60.0)), pose(Vector3d(0, 0, 0), 0.4, Vector3d(1, 1, 1))});
   scene->obstacles.push_back({"ball", Shape::sphere(25.0), pose(Vector3d(200, 0, 0))});
   scene->obstacles.push_back({"pipe", Shape::capsule(10.0, 100.0), pose(Vector3d(0, 200, 0), 0.5, Vector3d::UnitX())});
   scene->obstacles.push_back({"drum", Shape::cylinder(20.0, 80.0), pose(Vector3d(-200, 0, 0))});
@@ -75,7 +76,8 @@ TEST_P(CollisionConformance, DeclaredTolerancesHold) {
   auto probe = detail::sphereSphereCases()[0];
   const CollisionCapabilities caps = make(CollisionSetup{probe.scene, probe.body})->capabilities();
   std::vector<detail::Case> cases = detail::sphereSphereCases();
-  for (auto more : {detail::capsuleBoxCases(), detail::capsuleCylinderCases()}) cases.insert(cases.end(), more.begin(), more.end());
+  for (auto more : {detail::capsuleBoxCases(), detail::capsuleCylinderCases()})
+    cases.insert(cases.end(), more.begin(), more.end());
   if (caps.meshes) {
     for (auto more : {detail::capsuleMeshCases(), detail::boxMeshCases(caps.mesh_interior_is_solid),
                       detail::sphereMeshCases(caps.mesh_interior_is_solid)}) {
@@ -136,7 +138,8 @@ TEST_P(CollisionConformance, SphereDistanceAndFree) {
   const Isometry3d& X_box = scene->obstacles[0].X_WO;
   EXPECT_NEAR(world->sphereDistance(X_box * Vector3d(5, 5, 42), 4.0, &obstacle), 8.0, tol);
   EXPECT_EQ(obstacle, 0);
-  EXPECT_NEAR(world->sphereDistance(X_box * Vector3d(5, 5, 20), 4.0, &obstacle), -14.0, backend().penetrationTolerance());
+  EXPECT_NEAR(world->sphereDistance(X_box * Vector3d(5, 5, 20), 4.0, &obstacle), -14.0,
+              backend().penetrationTolerance());
   EXPECT_EQ(obstacle, 0);
   // Beside the drum.
   EXPECT_NEAR(world->sphereDistance(Vector3d(-200, 35, 10), 5.0, &obstacle), 10.0, tol);

@@ -20,7 +20,8 @@ std::shared_ptr<SceneGeometry> sceneOf(const Shape& shape, const Isometry3d& X_W
 }
 
 // A pose in the obstacle's frame O carried to the world.
-Isometry3d inFrame(const Isometry3d& X_WO, const Vector3d& p_O, const Eigen::Matrix3d& R_OS = Eigen::Matrix3d::Identity()) {
+Isometry3d inFrame(const Isometry3d& X_WO, const Vector3d& p_O,
+                   const Eigen::Matrix3d& R_OS = Eigen::Matrix3d::Identity()) {
   Isometry3d X_OS = Isometry3d::Identity();
   X_OS.linear() = R_OS;
   X_OS.translation() = p_O;
@@ -56,7 +57,8 @@ std::vector<Case> sphereSphereCases() {
   const Isometry3d X_WO = pose(Vector3d(10.0, -20.0, 30.0));
   auto scene = sceneOf(Shape::sphere(20.0), X_WO);
   auto body = singleShapeBody(Shape::sphere(10.0));
-  const Vector3d dirs[] = {Vector3d::UnitX(), Vector3d(1.0, 2.0, -2.0).normalized(), Vector3d(-0.3, 0.1, 0.9).normalized()};
+  const Vector3d dirs[] = {Vector3d::UnitX(), Vector3d(1.0, 2.0, -2.0).normalized(),
+                           Vector3d(-0.3, 0.1, 0.9).normalized()};
   for (const Vector3d& dir : dirs) {
     for (double gap : {5.0, 0.0, -12.0, -25.0}) {
       cases.push_back({"sphere-sphere gap " + std::to_string(gap), scene, body,
@@ -82,10 +84,10 @@ std::vector<Case> capsuleBoxCases() {
                      inFrame(X_WO, Vector3d(0.0, 40.0 + gap + r, 0.0), kAlongX), gap, gap < 0.0});
   }
   // Across the edge x = 50, z = 30, parallel to y, off by (3, 4) -> axis distance 5.
-  cases.push_back({"capsule-box across an edge", scene, body,
-                   inFrame(X_WO, Vector3d(53.0, 0.0, 34.0),
-                           Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix()),
-                   5.0 - r, true});
+  cases.push_back(
+      {"capsule-box across an edge", scene, body,
+       inFrame(X_WO, Vector3d(53.0, 0.0, 34.0), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix()),
+       5.0 - r, true});
   return cases;
 }
 
@@ -126,10 +128,10 @@ std::vector<Case> capsuleMeshCases() {
   cases.push_back({"capsule-mesh lying on face", scene, body,
                    inFrame(X_WO, Vector3d(3.0, -40.0, 50.0 + 4.0 + r), kAlongX), 4.0, false});
   // Along y above the edge x = 100, z = 50, off by (3, 4).
-  cases.push_back({"capsule-mesh over an edge", scene, body,
-                   inFrame(X_WO, Vector3d(103.0, 0.0, 54.0),
-                           Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix()),
-                   5.0 - r, true});
+  cases.push_back(
+      {"capsule-mesh over an edge", scene, body,
+       inFrame(X_WO, Vector3d(103.0, 0.0, 54.0), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix()),
+       5.0 - r, true});
   return cases;
 }
 
@@ -145,7 +147,8 @@ std::vector<Case> boxMeshCases(bool solid) {
                      gap, gap < 0.0});
   }
   // A corner down: the lowest corner at 50 + gap.
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.5, Vector3d::UnitX()) * Eigen::AngleAxisd(0.4, Vector3d::UnitY())).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.5, Vector3d::UnitX()) * Eigen::AngleAxisd(0.4, Vector3d::UnitY())).toRotationMatrix();
   const double reach = (R.row(2).cwiseAbs() * Vector3d(30.0, 30.0, 20.0))(0);
   for (double gap : {3.0, -4.0}) {
     if (gap < 0.0 && !solid) continue;  // a surface only sees mesh vertices inside the box
@@ -168,19 +171,19 @@ std::vector<Case> sphereMeshCases(bool solid) {
   // Centre 3 mm inside the top face.
   cases.push_back({"sphere-mesh centre inside by 3", scene, body, inFrame(X_WO, Vector3d(-30.0, 20.0, 47.0)),
                    solid ? -(3.0 + r) : 3.0 - r, true});
-  // Wholly inside: centre 40 mm below the top face, 30 from the nearest side... 
+  // Wholly inside: centre 40 mm below the top face, 30 from the nearest side...
   cases.push_back({"sphere-mesh wholly inside", scene, body, inFrame(X_WO, Vector3d(0.0, 0.0, 10.0)),
                    solid ? -(40.0 + r) : 40.0 - r, solid});
   // Beyond the corner (100, 80, 50) by (3, 4, 12): 13 from the vertex.
-  cases.push_back({"sphere-mesh beyond a corner", scene, body, inFrame(X_WO, Vector3d(103.0, 84.0, 62.0)),
-                   13.0 - r, false});
+  cases.push_back(
+      {"sphere-mesh beyond a corner", scene, body, inFrame(X_WO, Vector3d(103.0, 84.0, 62.0)), 13.0 - r, false});
   return cases;
 }
 
 void expectConsistent(const ShapeDistance& d, double tolerance_mm, const std::string& label) {
-  EXPECT_NEAR(d.normal_W.norm(), 1.0, 1e-6) << label << ": normal " << d.normal_W.transpose() << ", shape witness "
-                                            << d.p_W_shape.transpose() << ", obstacle witness "
-                                            << d.p_W_obstacle.transpose();
+  EXPECT_NEAR(d.normal_W.norm(), 1.0, 1e-6)
+      << label << ": normal " << d.normal_W.transpose() << ", shape witness " << d.p_W_shape.transpose()
+      << ", obstacle witness " << d.p_W_obstacle.transpose();
   const Eigen::Vector3d gap = d.p_W_shape - d.p_W_obstacle;
   EXPECT_NEAR(gap.norm(), std::abs(d.distance_mm), tolerance_mm) << label;
   EXPECT_NEAR(d.normal_W.dot(gap), d.distance_mm, tolerance_mm) << label;

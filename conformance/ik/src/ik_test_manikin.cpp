@@ -77,8 +77,8 @@ struct Builder {
     const int knee =
         revolute(side + "Knee", rot, Eigen::Vector3d::UnitY(), {0, 0, -430}, 0.0, 2.4, 2.0, 3.4, {0, 0, -180});
     const int ankle = revolute(side + "AnkleFlexion", knee, Eigen::Vector3d::UnitY(), {0, 0, -420}, -0.8, 0.4, 2.0);
-    const int foot = revolute(side + "AnkleInversion", ankle, Eigen::Vector3d::UnitX(), {0, 0, 0}, -0.4, 0.4, 2.0,
-                              1.0, {40, 0, -50});
+    const int foot = revolute(side + "AnkleInversion", ankle, Eigen::Vector3d::UnitX(), {0, 0, 0}, -0.4, 0.4, 2.0, 1.0,
+                              {40, 0, -50});
     capsule(rot, {0, 0, -215}, 60.0, 310.0);
     capsule(knee, {0, 0, -210}, 45.0, 330.0);
     BodyShape& toe = m.body.shapes[capsule(foot, {40, 0, -50}, 30.0, 160.0)];
@@ -100,14 +100,14 @@ struct Builder {
         revolute(side + "ShoulderAbduction", flex, out * Eigen::Vector3d::UnitX(), {0, 0, 0}, -0.5, 3.1, 0.5);
     const int rot = revolute(side + "ShoulderRotation", abd, Eigen::Vector3d::UnitZ(), {0, 0, 0}, -1.2, 1.5, 0.5, 2.1,
                              {0, 0, -130});
-    const int elbow = revolute(side + "Elbow", rot, -Eigen::Vector3d::UnitY(), {0, 0, -280}, 0.0, 2.6, 0.5, 0.7,
-                               {0, 0, -60}, 0.1);
+    const int elbow =
+        revolute(side + "Elbow", rot, -Eigen::Vector3d::UnitY(), {0, 0, -280}, 0.0, 2.6, 0.5, 0.7, {0, 0, -60}, 0.1);
     const int wrist_rot = revolute(side + "WristRotation", elbow, Eigen::Vector3d::UnitZ(), {0, 0, -130}, -kPi / 2,
                                    kPi / 2, 1.0, 0.6, {0, 0, -40});
     const int wflex =
         revolute(side + "WristFlexion", wrist_rot, out * Eigen::Vector3d::UnitY(), {0, 0, -140}, -1.2, 1.4, 1.0);
-    const int wdev = revolute(side + "WristDeviation", wflex, Eigen::Vector3d::UnitX(), {0, 0, 0}, -0.35, 0.5, 1.0,
-                              0.5, {0, 0, -80});
+    const int wdev = revolute(side + "WristDeviation", wflex, Eigen::Vector3d::UnitX(), {0, 0, 0}, -0.35, 0.5, 1.0, 0.5,
+                              {0, 0, -80});
     hand.shoulder_root = elev;
     hand.wrist_rotation = wrist_rot;
     hand.end_effector = frame(side + "MiddleTip", wdev, {0, 0, -190});
@@ -134,9 +134,7 @@ struct Builder {
     KinematicsData data(m);
     forwardKinematics(m, data, Eigen::VectorXd::Zero(m.dof()));
     updateShapes(m, data);
-    const auto near = [&](int a, int b) {
-      return a == b || m.links[a].parent == b || m.links[b].parent == a;
-    };
+    const auto near = [&](int a, int b) { return a == b || m.links[a].parent == b || m.links[b].parent == a; };
     for (int a = 0; a < static_cast<int>(m.body.shapes.size()); ++a) {
       for (int b = a + 1; b < static_cast<int>(m.body.shapes.size()); ++b) {
         if (near(m.body.shapes[a].link, m.body.shapes[b].link)) continue;
@@ -155,8 +153,8 @@ std::shared_ptr<const ManikinModel> buildIkTestManikin() {
   b.m.name = "ik_test_manikin";
   b.m.stature_mm = 1750.0;
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
-  const int tx = b.joint("RootTranslationX", -1, JointType::kPrismatic, Eigen::Vector3d::UnitX(), {0, 0, 930}, -5000,
-                         5000, 1e-6);
+  const int tx =
+      b.joint("RootTranslationX", -1, JointType::kPrismatic, Eigen::Vector3d::UnitX(), {0, 0, 930}, -5000, 5000, 1e-6);
   const int ty = b.joint("RootTranslationY", tx, JointType::kPrismatic, Eigen::Vector3d::UnitY(), o, -5000, 5000, 1e-6);
   const int tz = b.joint("RootTranslationZ", ty, JointType::kPrismatic, Eigen::Vector3d::UnitZ(), o, -900, 1000, 1e-6);
   const int rz = b.revolute("RootRotationZ", tz, Eigen::Vector3d::UnitZ(), o, -kPi, kPi, 0.2);
@@ -170,13 +168,12 @@ std::shared_ptr<const ManikinModel> buildIkTestManikin() {
   const int lr = b.revolute("LumbarRotation", ll, Eigen::Vector3d::UnitZ(), o, -0.6, 0.6, 5.0, 12.0, {0, 0, 120});
   const int tf = b.revolute("ThoracicFlexion", lr, Eigen::Vector3d::UnitY(), {0, 0, 250}, -0.3, 0.6, 5.0);
   const int tl = b.revolute("ThoracicLateral", tf, Eigen::Vector3d::UnitX(), o, -0.4, 0.4, 5.0);
-  const int thorax =
-      b.revolute("ThoracicRotation", tl, Eigen::Vector3d::UnitZ(), o, -0.6, 0.6, 5.0, 22.0, {0, 0, 120});
+  const int thorax = b.revolute("ThoracicRotation", tl, Eigen::Vector3d::UnitZ(), o, -0.6, 0.6, 5.0, 22.0, {0, 0, 120});
   b.capsule(lr, {0, 0, 120}, 110.0, 60.0);
   BodyShape& chest = b.m.body.shapes[b.capsule(thorax, {0, 0, 110}, 120.0, 120.0)];
   chest.X_LS.linear() = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const int neck = b.revolute("NeckFlexion", thorax, Eigen::Vector3d::UnitY(), {0, 0, 250}, -0.6, 0.8, 3.0, 5.0,
-                              {0, 0, 120});
+  const int neck =
+      b.revolute("NeckFlexion", thorax, Eigen::Vector3d::UnitY(), {0, 0, 250}, -0.6, 0.8, 3.0, 5.0, {0, 0, 120});
   b.sphere(neck, {10, 0, 130}, 95.0);
   b.arm("Right", -1.0, thorax);
   b.arm("Left", 1.0, thorax);

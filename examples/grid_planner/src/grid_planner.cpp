@@ -49,8 +49,8 @@ LatticePath shortcut(const LatticePath& path, double preferred_mm, double slack_
       replaced = std::min(replaced, path.clearances_mm[j]);
       const double threshold = std::max(0.0, std::min(replaced, preferred_mm) - slack_mm);
       // Strictly positive: the segment must stay free.
-      if (!clearanceAtLeast(clearance, path.points_W[i], path.clearances_mm[i], path.points_W[j],
-                            path.clearances_mm[j], std::max(threshold, 1e-9))) {
+      if (!clearanceAtLeast(clearance, path.points_W[i], path.clearances_mm[i], path.points_W[j], path.clearances_mm[j],
+                            std::max(threshold, 1e-9))) {
         break;
       }
       best = j;
@@ -166,15 +166,14 @@ PathResult GridPlanner::plan(const PathRequest& request, narrowgap::CollisionWor
     path.clearances_mm = {c_start, c_goal};
     how = "straight segment";
   } else {
-    SearchResult search = searchPath(request, options_, clearance, c_start, c_goal,
-                                     t0 + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(time_limit_s)),
-                                     how);
+    SearchResult search =
+        searchPath(request, options_, clearance, c_start, c_goal,
+                   t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s)), how);
     if (search.outcome == SearchOutcome::kTooLarge) return finish(PathStatus::kFailed, search.message);
     if (search.outcome != SearchOutcome::kFound) return finish(PathStatus::kNoPath, "no path: " + search.message);
-    path = options_.shortcut ? shortcut(search.path, request.preferred_clearance_mm, options_.shortcut_slack_mm,
-                                        clearance)
-                             : std::move(search.path);
+    path = options_.shortcut
+               ? shortcut(search.path, request.preferred_clearance_mm, options_.shortcut_slack_mm, clearance)
+               : std::move(search.path);
     how += "; " + std::to_string(path.points_W.size()) + " waypoints after shortcuts";
   }
 

@@ -17,9 +17,9 @@
 
 #include <memory>
 
-#include "options.h"
 #include "narrowgap/options.h"
 #include "narrowgap/path_planner.h"
+#include "options.h"
 
 namespace narrowgap::planner_grid {
 

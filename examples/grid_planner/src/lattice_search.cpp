@@ -247,8 +247,7 @@ class Search {
 
 }  // namespace
 
-SearchResult searchLattice(const SearchInputs& inputs, const Options& options,
-                           const ClearanceFn& clearance) {
+SearchResult searchLattice(const SearchInputs& inputs, const Options& options, const ClearanceFn& clearance) {
   return Search(inputs, options, clearance).run();
 }
 

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "options.h"
 #include "narrowgap/path_planner.h"
+#include "options.h"
 #include "segment_clearance.h"
 
 namespace narrowgap::planner_grid {
@@ -34,25 +34,24 @@ enum class SearchOutcome { kFound, kExhausted, kTimeLimit, kNodeLimit, kTooLarge
 
 struct SearchResult {
   SearchOutcome outcome = SearchOutcome::kExhausted;
-  LatticePath path;               // when kFound
-  std::size_t nodes = 0;          // lattice nodes evaluated (one clearance query each)
-  std::string message;            // what happened, in words
+  LatticePath path;       // when kFound
+  std::size_t nodes = 0;  // lattice nodes evaluated (one clearance query each)
+  std::string message;    // what happened, in words
 };
 
 struct SearchInputs {
   const narrowgap::PathRequest* request = nullptr;
   double start_clearance_mm = 0.0;  // positive: checked by the caller
   double goal_clearance_mm = 0.0;
-  double heuristic_weight = 1.0;    // A* heuristic = weight * distance to the goal
-  double clearance_weight = 0.0;    // of the deficit in the edge cost
-  std::size_t max_nodes = 0;        // lattice nodes evaluated at most
+  double heuristic_weight = 1.0;  // A* heuristic = weight * distance to the goal
+  double clearance_weight = 0.0;  // of the deficit in the edge cost
+  std::size_t max_nodes = 0;      // lattice nodes evaluated at most
   // When set, only nodes within tube_radius_mm of this polyline are searched.
   const std::vector<Eigen::Vector3d>* tube_W = nullptr;
   double tube_radius_mm = 0.0;
   std::chrono::steady_clock::time_point deadline;
 };
 
-SearchResult searchLattice(const SearchInputs& inputs, const Options& options,
-                           const ClearanceFn& clearance);
+SearchResult searchLattice(const SearchInputs& inputs, const Options& options, const ClearanceFn& clearance);
 
 }  // namespace narrowgap::planner_grid

@@ -1,6 +1,6 @@
 // Registers the grid planner with the narrowgap plugin host as `grid`.
-#include "grid_planner.h"
 #include "narrowgap/plugin.h"
+#include "grid_planner.h"
 
 #ifndef GRID_PLANNER_API_MAJOR_BUMP
 NARROWGAP_REGISTER_PLANNER_PLUGIN("grid", "0.1.0", "A* over a clearance-adaptive 3D lattice, then shortcuts",

@@ -21,8 +21,8 @@ double lowerBound(const Interval& s) { return 0.5 * (s.c_a + s.c_b - (s.b - s.a)
 
 }  // namespace
 
-double leastClearance(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, double c_a,
-                      const Eigen::Vector3d& b_W, double c_b, double tolerance_mm) {
+double leastClearance(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, double c_a, const Eigen::Vector3d& b_W,
+                      double c_b, double tolerance_mm) {
   double sampled = std::min(c_a, c_b);  // least clearance actually seen
   double bound = sampled;               // least lower bound of the intervals settled
   std::vector<Interval> open{{a_W, c_a, b_W, c_b}};
@@ -45,8 +45,8 @@ double leastClearance(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, 
   return std::min(bound, sampled);
 }
 
-bool clearanceAtLeast(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, double c_a,
-                      const Eigen::Vector3d& b_W, double c_b, double threshold_mm) {
+bool clearanceAtLeast(const ClearanceFn& clearance, const Eigen::Vector3d& a_W, double c_a, const Eigen::Vector3d& b_W,
+                      double c_b, double threshold_mm) {
   if (c_a < threshold_mm || c_b < threshold_mm) return false;
   std::vector<Interval> open{{a_W, c_a, b_W, c_b}};
   while (!open.empty()) {

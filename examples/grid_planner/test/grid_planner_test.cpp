@@ -7,19 +7,19 @@
 #include <limits>
 #include <string>
 
-#include "options.h"
 #include "grid_planner.h"
 #include "narrowgap/conformance/obstacle_world.h"
+#include "options.h"
 #include "segment_clearance.h"
 
 namespace {
 
-using narrowgap::planner_grid::GridPlanner;
 using narrowgap::OptionsError;
 using narrowgap::PathRequest;
 using narrowgap::PathStatus;
 using narrowgap::PluginOptions;
 using narrowgap::conformance::ObstacleWorld;
+using narrowgap::planner_grid::GridPlanner;
 
 constexpr double kRadius = 5.0;
 
@@ -74,7 +74,9 @@ double denseLeast(ObstacleWorld& world, const Eigen::Vector3d& a, const Eigen::V
 TEST(SegmentClearance, LeastClearanceIsATightLowerBound) {
   ObstacleWorld world;
   addCube(world);
-  const narrowgap::planner_grid::ClearanceFn c = [&world](const Eigen::Vector3d& p) { return world.sphereDistance(p, kRadius); };
+  const narrowgap::planner_grid::ClearanceFn c = [&world](const Eigen::Vector3d& p) {
+    return world.sphereDistance(p, kRadius);
+  };
   for (const double height : {27.0, 30.0, 45.0}) {
     SCOPED_TRACE("height " + std::to_string(height));
     const Eigen::Vector3d a(-100, 10, height);
@@ -89,7 +91,9 @@ TEST(SegmentClearance, LeastClearanceIsATightLowerBound) {
 TEST(SegmentClearance, ProvesOrRefutesAThreshold) {
   ObstacleWorld world;
   addCube(world);
-  const narrowgap::planner_grid::ClearanceFn c = [&world](const Eigen::Vector3d& p) { return world.sphereDistance(p, kRadius); };
+  const narrowgap::planner_grid::ClearanceFn c = [&world](const Eigen::Vector3d& p) {
+    return world.sphereDistance(p, kRadius);
+  };
   const Eigen::Vector3d a(-100, 0, 30);
   const Eigen::Vector3d b(100, 0, 30);  // passes 10 mm above the cube: clearance 5
   EXPECT_TRUE(narrowgap::planner_grid::clearanceAtLeast(c, a, c(a), b, c(b), 4.9));

@@ -1,7 +1,7 @@
 // `narrowgap compare STUDY.yaml --stacks a/b/c,d/e/f [--runs N] [--out DIR] [--force] [--set KEY=VALUE ...]`
+#include <unistd.h>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
 
 #include "commands.h"
 #include "narrowgap/interrupt.h"
@@ -44,11 +44,14 @@ Subcommand addCompareCommand(CLI::App& parent) {
   auto args = std::make_shared<CompareArguments>();
   CLI::App* app = parent.add_subcommand("compare", "Run a study on several plugin stacks and tabulate them");
   addStudyArguments(*app, args->study_file, args->overrides);
-  app->add_option("--stacks", args->stacks, "Comma-separated collision/ik/planner stacks, e.g. fcl/ceres/ompl,ode/gradient/ompl")
+  app->add_option("--stacks", args->stacks,
+                  "Comma-separated collision/ik/planner stacks, e.g. fcl/ceres/ompl,ode/gradient/ompl")
       ->required()
       ->delimiter(',')
       ->type_name("STACKS");
-  app->add_option("--runs", args->runs, "Seeds per stack: seed, seed + 1, ...")->check(CLI::Range(1, 1000000))->type_name("N");
+  app->add_option("--runs", args->runs, "Seeds per stack: seed, seed + 1, ...")
+      ->check(CLI::Range(1, 1000000))
+      ->type_name("N");
   app->add_option("--out", args->out,
                   "Output folder (default: the study's output.dir, else out/<study name>); it must be new, empty "
                   "or an earlier narrowgap comparison")

@@ -38,7 +38,8 @@ int pluginsCommand() {
   PluginRegistry registry;
   registry.discover(folders);
   std::ostream& out = std::cout;
-  for (PluginKind kind : {PluginKind::kCollision, PluginKind::kIk, PluginKind::kPlanner}) printKind(registry, kind, out);
+  for (PluginKind kind : {PluginKind::kCollision, PluginKind::kIk, PluginKind::kPlanner})
+    printKind(registry, kind, out);
   if (!registry.refused().empty()) {
     out << "refused:\n";
     for (const auto& r : registry.refused()) out << "  " << r.file.string() << ": " << r.reason << "\n";

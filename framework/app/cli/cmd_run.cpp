@@ -1,7 +1,7 @@
 // `narrowgap run STUDY.yaml [--out DIR] [--force] [--set KEY=VALUE ...] [--quiet]`
+#include <unistd.h>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
 
 #include "commands.h"
 #include "narrowgap/interrupt.h"

@@ -21,7 +21,8 @@ void addStudyArguments(CLI::App& command, std::string& study_file, std::vector<s
 Study loadStudyFile(const std::string& study_file, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (!std::filesystem::exists(study_file, ec)) throw InputError(study_file, 0, "", "no such study file");
-  if (std::filesystem::is_directory(study_file, ec)) throw InputError(study_file, 0, "", "is a folder, not a study file");
+  if (std::filesystem::is_directory(study_file, ec))
+    throw InputError(study_file, 0, "", "is a folder, not a study file");
   return loadStudy(study_file, overrides);
 }
 
@@ -51,8 +52,9 @@ std::filesystem::path resolveOutputDir(const Study& study, const std::string& ou
   // The name becomes one folder under out/: never "..", ".", or a path.
   if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) {
     throw InputError(study.file.string(), 0, "study",
-                     "the study's name '" + name + "' cannot name its result folder out/<name> (it must not be empty, "
-                     "'.' or '..', nor contain '/'); rename the study, or give output.dir or --out");
+                     "the study's name '" + name +
+                         "' cannot name its result folder out/<name> (it must not be empty, "
+                         "'.' or '..', nor contain '/'); rename the study, or give output.dir or --out");
   }
   return std::filesystem::path("out") / name;
 }

@@ -20,9 +20,10 @@ int main(int argc, char** argv) {
   CLI::App app{"narrowgap: plan a virtual manikin's hand into a narrow gap of a product assembly", "narrowgap"};
   app.set_version_flag("--version", std::string("narrowgap ") + NARROWGAP_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit status: 0 plan found, 3 ran but no plan, 2 bad input or an output folder refused or not writable,\n"
-             "1 internal error, 130 and 143 stopped by Ctrl-C (SIGINT) and SIGTERM.\n"
-             "Run `narrowgap <command> --help` for a command's options.");
+  app.footer(
+      "Exit status: 0 plan found, 3 ran but no plan, 2 bad input or an output folder refused or not writable,\n"
+      "1 internal error, 130 and 143 stopped by Ctrl-C (SIGINT) and SIGTERM.\n"
+      "Run `narrowgap <command> --help` for a command's options.");
   const Subcommand commands[] = {addRunCommand(app), addValidateCommand(app), addPluginsCommand(app),
                                  addCompareCommand(app)};
   try {

@@ -25,8 +25,8 @@ using insertion_internal::AngleCandidate;
 using insertion_internal::AngleOutcome;
 using insertion_internal::AngleSearch;
 using insertion_internal::Clock;
-using insertion_internal::SharedTrace;
 using insertion_internal::secondsSince;
+using insertion_internal::SharedTrace;
 using insertion_internal::stopRequested;
 
 // Runs work(worker, index) for index in [0, count) on `threads` threads, each

@@ -28,7 +28,8 @@ void configureStep(IkProblem& problem, const HandInfo& hand, const Eigen::Vector
   problem.max_iterations = R_target ? kPoseIterations : kPositionIterations;
   if (R_target) {
     problem.targets[0].R_W = *R_target;
-    if (wrist == free.end()) free.insert(std::upper_bound(free.begin(), free.end(), hand.wrist_rotation), hand.wrist_rotation);
+    if (wrist == free.end())
+      free.insert(std::upper_bound(free.begin(), free.end(), hand.wrist_rotation), hand.wrist_rotation);
   } else if (wrist != free.end()) {
     free.erase(wrist);
   }
@@ -63,8 +64,6 @@ Eigen::Matrix3d insertionOrientation(const Eigen::Vector3d& direction_W, double 
   own << distal_EF, palmar, distal_EF.cross(palmar);
   return target * own.transpose();
 }
-
-
 
 RigidHand rigidHand(PoseEvaluator& eval, const HandInfo& hand, const Eigen::VectorXd& q_I, Side side) {
   const ManikinModel& model = eval.model();
@@ -111,14 +110,14 @@ RigidHand rigidHand(PoseEvaluator& eval, const HandInfo& hand, const Eigen::Vect
     if (out.part[k] != "palm") continue;
     const BodyShape& shape = model.body.shapes[out.shapes[k]];
     const Eigen::Vector3d axis = data.X_WS[out.shapes[k]].linear().col(2);
-    const double half = shape.shape.type == ShapeType::kCapsule ? 0.5 * shape.shape.length_mm * std::abs(axis.dot(radial_W)) : 0.0;
+    const double half =
+        shape.shape.type == ShapeType::kCapsule ? 0.5 * shape.shape.length_mm * std::abs(axis.dot(radial_W)) : 0.0;
     low = std::min(low, radial_offset[k] - half - shape.shape.radius_mm);
     high = std::max(high, radial_offset[k] + half + shape.shape.radius_mm);
   }
   out.breadth_mm = high > low ? high - low : 0.0;
   return out;
 }
-
 
 ShapeDistance rigidHandDistance(PoseEvaluator& eval, const RigidHand& hand, const Eigen::Isometry3d& X_WEF,
                                 std::vector<Eigen::Isometry3d>& poses, double max_distance_mm, int* part) {
@@ -181,10 +180,8 @@ HandSweep sweepRigidHand(PoseEvaluator& eval, const RigidHand& hand, std::vector
   }
 }
 
-
-
-StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb,
-                            double step_mm, double obstacle_bound, double self_bound, double self_contact_mm) {
+StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb, double step_mm,
+                            double obstacle_bound, double self_bound, double self_contact_mm) {
   // A bounded query may omit whatever lies beyond the bound, and a backend's
   // broad phase (bounding boxes) cannot tell depths apart: a bound below 0
   // would hide every contact.
@@ -236,9 +233,8 @@ DenseCheck denseCheck(PoseEvaluator& eval, const std::vector<Eigen::VectorXd>& m
   for (std::size_t k = length; k < motion.size(); ++k) {
     // Bounded by the least distances so far: the least stay exact.
     const StepDistances d =
-        stepDistances(eval, k > 0 ? &motion[k - 1] : nullptr, motion[k], step_mm,
-                      std::max(out.min_distance_mm, 0.0), std::max(out.min_self_distance_mm, self_contact_mm),
-                      self_contact_mm);
+        stepDistances(eval, k > 0 ? &motion[k - 1] : nullptr, motion[k], step_mm, std::max(out.min_distance_mm, 0.0),
+                      std::max(out.min_self_distance_mm, self_contact_mm), self_contact_mm);
     if (d.obstacle_mm <= 0.0 || d.self_mm <= self_contact_mm) {
       out.first_bad = k;
       out.bad_is_self = d.obstacle_mm > 0.0;

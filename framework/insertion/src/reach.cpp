@@ -37,7 +37,8 @@ double farthestDisplacement(const ManikinModel& model, const Eigen::VectorXd& q,
   };
   if (static_cast<int>(ranges.size()) <= kMaxCornerJoints) {
     for (unsigned corner = 0; corner < (1u << ranges.size()); ++corner) {
-      for (std::size_t j = 0; j < ranges.size(); ++j) q_try[ranges[j].link] = (corner >> j) & 1u ? ranges[j].hi : ranges[j].lo;
+      for (std::size_t j = 0; j < ranges.size(); ++j)
+        q_try[ranges[j].link] = (corner >> j) & 1u ? ranges[j].hi : ranges[j].lo;
       measure();
     }
   }

@@ -49,7 +49,7 @@ struct FrameTarget {
 // The obstacle repulsive potential of Eq. 3:
 // h = -eta/2 (1/d - 1/d*)^2 for d <= d*, 0 beyond.
 struct RepulsivePotential {
-  double eta = 1.0;        // scaling, dimensionless (relative to the comfort weights)
+  double eta = 1.0;         // scaling, dimensionless (relative to the comfort weights)
   double d_star_mm = 20.0;  // barrier thickness
 };
 
@@ -84,10 +84,14 @@ enum class IkStatus {
 
 inline const char* ikStatusName(IkStatus status) {
   switch (status) {
-    case IkStatus::kConverged: return "converged";
-    case IkStatus::kMaxIterations: return "max_iterations";
-    case IkStatus::kStalled: return "stalled";
-    case IkStatus::kFailed: return "failed";
+    case IkStatus::kConverged:
+      return "converged";
+    case IkStatus::kMaxIterations:
+      return "max_iterations";
+    case IkStatus::kStalled:
+      return "stalled";
+    case IkStatus::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -95,10 +99,10 @@ inline const char* ikStatusName(IkStatus status) {
 struct IkResult {
   IkStatus status = IkStatus::kFailed;
   int iterations = 0;
-  double position_error_mm = 0.0;    // largest over the targets
+  double position_error_mm = 0.0;      // largest over the targets
   double orientation_error_rad = 0.0;  // largest over the oriented targets
-  std::vector<bool> targets_met;     // one per IkProblem::targets
-  double objective = 0.0;            // final cost, for diagnostics
+  std::vector<bool> targets_met;       // one per IkProblem::targets
+  double objective = 0.0;              // final cost, for diagnostics
   std::string message;
   bool converged() const { return status == IkStatus::kConverged; }
 };

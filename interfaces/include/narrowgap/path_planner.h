@@ -24,8 +24,8 @@ namespace narrowgap {
 class CollisionWorld;
 
 struct PlannerCapabilities {
-  bool optimizing = true;     // rewards clearance, not just feasibility
-  bool deterministic = true;  // same seed and inputs give the same path
+  bool optimizing = true;               // rewards clearance, not just feasibility
+  bool deterministic = true;            // same seed and inputs give the same path
   std::vector<std::string> algorithms;  // names accepted by the `algorithm` option, if any
 };
 
@@ -50,16 +50,21 @@ enum class PathStatus {
   kNoPath,        // none found within the planner's budget
   kInvalidStart,  // the sphere at the start touches an obstacle or leaves the bounds
   kInvalidGoal,
-  kFailed,        // internal failure; message says why
+  kFailed,  // internal failure; message says why
 };
 
 inline const char* pathStatusName(PathStatus status) {
   switch (status) {
-    case PathStatus::kSolved: return "solved";
-    case PathStatus::kNoPath: return "no_path";
-    case PathStatus::kInvalidStart: return "invalid_start";
-    case PathStatus::kInvalidGoal: return "invalid_goal";
-    case PathStatus::kFailed: return "failed";
+    case PathStatus::kSolved:
+      return "solved";
+    case PathStatus::kNoPath:
+      return "no_path";
+    case PathStatus::kInvalidStart:
+      return "invalid_start";
+    case PathStatus::kInvalidGoal:
+      return "invalid_goal";
+    case PathStatus::kFailed:
+      return "failed";
   }
   return "unknown";
 }

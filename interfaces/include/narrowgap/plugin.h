@@ -33,9 +33,12 @@ enum class PluginKind : std::uint32_t { kCollision = 1, kIk = 2, kPlanner = 3 };
 
 inline const char* pluginKindName(PluginKind kind) {
   switch (kind) {
-    case PluginKind::kCollision: return "collision";
-    case PluginKind::kIk: return "ik";
-    case PluginKind::kPlanner: return "planner";
+    case PluginKind::kCollision:
+      return "collision";
+    case PluginKind::kIk:
+      return "ik";
+    case PluginKind::kPlanner:
+      return "planner";
   }
   return "unknown";
 }
@@ -50,9 +53,9 @@ struct PluginDescriptor {
   std::uint32_t api_minor = NARROWGAP_API_VERSION_MINOR;
   // Valid only when api_major matches the host's.
   PluginKind kind = PluginKind::kCollision;
-  const char* name = "";         // as written in a study's stack, e.g. "fcl"
-  const char* version = "";      // the plugin's own version, e.g. "0.1.0"
-  const char* summary = "";      // one line, e.g. "FCL 0.7 with libccd"
+  const char* name = "";                        // as written in a study's stack, e.g. "fcl"
+  const char* version = "";                     // the plugin's own version, e.g. "0.1.0"
+  const char* summary = "";                     // one line, e.g. "FCL 0.7 with libccd"
   CollisionFactory create_collision = nullptr;  // set for kCollision
   IkFactory create_ik = nullptr;                // set for kIk
   PlannerFactory create_planner = nullptr;      // set for kPlanner
@@ -63,25 +66,26 @@ struct PluginDescriptor {
 #define NARROWGAP_PLUGIN_ENTRY_POINT narrowgap_plugin_descriptor
 #define NARROWGAP_PLUGIN_ENTRY_POINT_NAME "narrowgap_plugin_descriptor"
 
-#define NARROWGAP_DETAIL_REGISTER_PLUGIN(KIND, FIELD, SETUP, IFACE, NAME, VERSION, SUMMARY, CLASS)       \
-  extern "C" NARROWGAP_EXPORT const ::narrowgap::PluginDescriptor* NARROWGAP_PLUGIN_ENTRY_POINT() {        \
-    static const ::narrowgap::PluginDescriptor descriptor = [] {                                         \
-      ::narrowgap::PluginDescriptor d;                                                                   \
-      d.kind = ::narrowgap::PluginKind::KIND;                                                            \
-      d.name = NAME;                                                                                     \
-      d.version = VERSION;                                                                               \
-      d.summary = SUMMARY;                                                                               \
-      d.FIELD = [](const ::narrowgap::SETUP& setup,                                                     \
-                   const ::narrowgap::PluginOptions& options) -> std::unique_ptr<::narrowgap::IFACE> {   \
-        return std::make_unique<CLASS>(setup, options);                                                  \
-      };                                                                                                 \
-      return d;                                                                                          \
-    }();                                                                                                 \
-    return &descriptor;                                                                                  \
+#define NARROWGAP_DETAIL_REGISTER_PLUGIN(KIND, FIELD, SETUP, IFACE, NAME, VERSION, SUMMARY, CLASS)     \
+  extern "C" NARROWGAP_EXPORT const ::narrowgap::PluginDescriptor* NARROWGAP_PLUGIN_ENTRY_POINT() {    \
+    static const ::narrowgap::PluginDescriptor descriptor = [] {                                       \
+      ::narrowgap::PluginDescriptor d;                                                                 \
+      d.kind = ::narrowgap::PluginKind::KIND;                                                          \
+      d.name = NAME;                                                                                   \
+      d.version = VERSION;                                                                             \
+      d.summary = SUMMARY;                                                                             \
+      d.FIELD = [](const ::narrowgap::SETUP& setup,                                                    \
+                   const ::narrowgap::PluginOptions& options) -> std::unique_ptr<::narrowgap::IFACE> { \
+        return std::make_unique<CLASS>(setup, options);                                                \
+      };                                                                                               \
+      return d;                                                                                        \
+    }();                                                                                               \
+    return &descriptor;                                                                                \
   }
 
-#define NARROWGAP_REGISTER_COLLISION_PLUGIN(NAME, VERSION, SUMMARY, CLASS) \
-  NARROWGAP_DETAIL_REGISTER_PLUGIN(kCollision, create_collision, CollisionSetup, CollisionWorld, NAME, VERSION, SUMMARY, CLASS)
+#define NARROWGAP_REGISTER_COLLISION_PLUGIN(NAME, VERSION, SUMMARY, CLASS)                                      \
+  NARROWGAP_DETAIL_REGISTER_PLUGIN(kCollision, create_collision, CollisionSetup, CollisionWorld, NAME, VERSION, \
+                                   SUMMARY, CLASS)
 #define NARROWGAP_REGISTER_IK_PLUGIN(NAME, VERSION, SUMMARY, CLASS) \
   NARROWGAP_DETAIL_REGISTER_PLUGIN(kIk, create_ik, IkSetup, IkSolver, NAME, VERSION, SUMMARY, CLASS)
 #define NARROWGAP_REGISTER_PLANNER_PLUGIN(NAME, VERSION, SUMMARY, CLASS) \

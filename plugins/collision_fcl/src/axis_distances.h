@@ -66,7 +66,7 @@ inline ShapeDistance axisVsAxis(const Vec3& a1, const Vec3& b1, double r1, const
 // frame P: phi alone for the search, sdf with the closest point at its end.
 template <typename Phi, typename Sdf>
 inline ShapeDistance axisVsConvex(const Vec3& a, const Vec3& b, double r, const Eigen::Isometry3d& X_WP, const Phi& phi,
-                           const Sdf& sdf) {
+                                  const Sdf& sdf) {
   const Eigen::Isometry3d X_PW = X_WP.inverse();
   const Vec3 a_P = X_PW * a;
   const Vec3 b_P = X_PW * b;
@@ -76,7 +76,8 @@ inline ShapeDistance axisVsConvex(const Vec3& a, const Vec3& b, double r, const 
   return fromAxis(s.phi, X_WP * p_P, X_WP * s.q, X_WP.linear() * s.n, r);
 }
 
-inline ShapeDistance axisVsBox(const Vec3& a, const Vec3& b, double r, const Eigen::Isometry3d& X_WB, const Vec3& half) {
+inline ShapeDistance axisVsBox(const Vec3& a, const Vec3& b, double r, const Eigen::Isometry3d& X_WB,
+                               const Vec3& half) {
   return axisVsConvex(
       a, b, r, X_WB, [&](const Vec3& p) { return boxPhi(p, half); }, [&](const Vec3& p) { return boxSdf(p, half); });
 }

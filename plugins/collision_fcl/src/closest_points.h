@@ -8,10 +8,10 @@
 
 #include <Eigen/Core>
 
-#include "narrowgap/closest_points.h"
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include "narrowgap/closest_points.h"
 
 namespace narrowgap::collision_fcl {
 

@@ -82,7 +82,8 @@ bool FclWorld::boxMesh(int shape, int obstacle, double limit, ShapeDistance* out
       out->p_W_obstacle = result.nearest_points[0];
       out->p_W_shape = result.nearest_points[1];
       const Vec3 diff = out->p_W_shape - out->p_W_obstacle;
-      out->normal_W = diff.norm() > 0.0 ? Vec3(diff.normalized()) : ob.X_WO.linear() * ob.mesh->faceNormal(near.triangle);
+      out->normal_W =
+          diff.norm() > 0.0 ? Vec3(diff.normalized()) : ob.X_WO.linear() * ob.mesh->faceNormal(near.triangle);
       out->obstacle = obstacle;
       return true;
     }

@@ -65,8 +65,12 @@ ObstacleModel obstacleModel(const Obstacle& obstacle, MeshCache& meshes) {
       m.box_W = boxAround(m.p_W_a, m.p_W_b, m.radius_mm);
       break;
     case ShapeType::kCylinder:
-    case ShapeType::kCapsule: placeAxisObstacle(shape, m); break;
-    case ShapeType::kMesh: placeMeshObstacle(shape, meshes, m); break;
+    case ShapeType::kCapsule:
+      placeAxisObstacle(shape, m);
+      break;
+    case ShapeType::kMesh:
+      placeMeshObstacle(shape, meshes, m);
+      break;
   }
   return m;
 }

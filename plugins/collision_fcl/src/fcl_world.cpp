@@ -18,7 +18,8 @@ constexpr double kPenetrationTolerance_mm = 1e-6;
 
 }  // namespace
 
-FclWorld::FclWorld(const CollisionSetup& setup, const PluginOptions& options) : FclWorld(setup, parseOptions(options)) {}
+FclWorld::FclWorld(const CollisionSetup& setup, const PluginOptions& options)
+    : FclWorld(setup, parseOptions(options)) {}
 
 // FCL copes with non-finite poses (their distances are not finite), so they
 // are not refused.

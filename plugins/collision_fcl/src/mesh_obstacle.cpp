@@ -94,7 +94,8 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
   std::unordered_map<std::uint64_t, std::vector<int>> edge_triangles;  // triangle * 3 + local edge
   edge_triangles.reserve(triangles_.size() * 2);
   for (int i = 0; i < triangleCount(); ++i) {
-    for (int k = 0; k < 3; ++k) edge_triangles[edgeKey(triangles_[i][k], triangles_[i][(k + 1) % 3])].push_back(3 * i + k);
+    for (int k = 0; k < 3; ++k)
+      edge_triangles[edgeKey(triangles_[i][k], triangles_[i][(k + 1) % 3])].push_back(3 * i + k);
   }
   closed_ = true;
   oriented_ = true;
@@ -225,13 +226,26 @@ Vec3 MeshObstacle::pseudoNormal(int triangle, const Vec3& p) const {
   Vec3 n = face_normals_[triangle];
   if (oriented_) {
     switch (feature) {
-      case TriangleFeature::kFace: break;
-      case TriangleFeature::kVertexA: n = vertex_normals_[t[0]]; break;
-      case TriangleFeature::kVertexB: n = vertex_normals_[t[1]]; break;
-      case TriangleFeature::kVertexC: n = vertex_normals_[t[2]]; break;
-      case TriangleFeature::kEdgeAB: n = edge_normals_[triangle][0]; break;
-      case TriangleFeature::kEdgeBC: n = edge_normals_[triangle][1]; break;
-      case TriangleFeature::kEdgeCA: n = edge_normals_[triangle][2]; break;
+      case TriangleFeature::kFace:
+        break;
+      case TriangleFeature::kVertexA:
+        n = vertex_normals_[t[0]];
+        break;
+      case TriangleFeature::kVertexB:
+        n = vertex_normals_[t[1]];
+        break;
+      case TriangleFeature::kVertexC:
+        n = vertex_normals_[t[2]];
+        break;
+      case TriangleFeature::kEdgeAB:
+        n = edge_normals_[triangle][0];
+        break;
+      case TriangleFeature::kEdgeBC:
+        n = edge_normals_[triangle][1];
+        break;
+      case TriangleFeature::kEdgeCA:
+        n = edge_normals_[triangle][2];
+        break;
     }
   }
   const double norm = n.norm();

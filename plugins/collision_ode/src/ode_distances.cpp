@@ -264,7 +264,8 @@ bool OdeWorld::selfPairDistance(int pair, double max_distance_mm, ShapeDistance*
   const double centres = (centre(pi) - centre(pj)).norm();
   if (centres - reach(pi) - reach(pj) > max_distance_mm) return false;
   // The centres lie in both shapes, so their distance bounds the answer.
-  const double m = std::min(std::isfinite(max_distance_mm) ? std::max(max_distance_mm, 0.0) : centres, centres) + kPad_mm;
+  const double m =
+      std::min(std::isfinite(max_distance_mm) ? std::max(max_distance_mm, 0.0) : centres, centres) + kPad_mm;
   ShapeDistance d;
   bool found = false;
   if (!pi.box) {

@@ -53,7 +53,8 @@ std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const 
 
 }  // namespace
 
-OdeWorld::OdeWorld(const CollisionSetup& setup, const PluginOptions& options) : OdeWorld(setup, parseOptions(options)) {}
+OdeWorld::OdeWorld(const CollisionSetup& setup, const PluginOptions& options)
+    : OdeWorld(setup, parseOptions(options)) {}
 
 OdeWorld::OdeWorld(const CollisionSetup& setup, const Options& options)
     : CollisionBackend({"ode", options.capabilities(kDistanceTolerance_mm, kPenetrationTolerance_mm),
@@ -92,10 +93,18 @@ void OdeWorld::makeGeoms() {
     const Shape& s = source.shape;
     std::array<dGeomID, 2> g{nullptr, nullptr};
     switch (s.type) {
-      case ShapeType::kBox: g[0] = dCreateBox(space_, s.size_mm.x(), s.size_mm.y(), s.size_mm.z()); break;
-      case ShapeType::kSphere: g[0] = dCreateSphere(space_, s.radius_mm); break;
-      case ShapeType::kCapsule: g[0] = dCreateCapsule(space_, s.radius_mm, s.length_mm); break;
-      case ShapeType::kCylinder: g[0] = dCreateCylinder(space_, s.radius_mm, s.length_mm); break;
+      case ShapeType::kBox:
+        g[0] = dCreateBox(space_, s.size_mm.x(), s.size_mm.y(), s.size_mm.z());
+        break;
+      case ShapeType::kSphere:
+        g[0] = dCreateSphere(space_, s.radius_mm);
+        break;
+      case ShapeType::kCapsule:
+        g[0] = dCreateCapsule(space_, s.radius_mm, s.length_mm);
+        break;
+      case ShapeType::kCylinder:
+        g[0] = dCreateCylinder(space_, s.radius_mm, s.length_mm);
+        break;
       case ShapeType::kMesh:
         g[0] = dCreateTriMesh(space_, o.mesh->twoSided(), nullptr, nullptr, nullptr);
         g[1] = dCreateTriMesh(space_, o.mesh->front(), nullptr, nullptr, nullptr);
@@ -111,12 +120,16 @@ void OdeWorld::makeGeoms() {
   for (const BodyShape& body_shape : body().shapes) {
     const Shape& s = body_shape.shape;
     switch (s.type) {
-      case ShapeType::kBox: body_geoms_.push_back(dCreateBox(nullptr, s.size_mm.x(), s.size_mm.y(), s.size_mm.z())); break;
+      case ShapeType::kBox:
+        body_geoms_.push_back(dCreateBox(nullptr, s.size_mm.x(), s.size_mm.y(), s.size_mm.z()));
+        break;
       case ShapeType::kCapsule:
         body_geoms_.push_back(s.length_mm > 0.0 ? dCreateCapsule(nullptr, s.radius_mm, s.length_mm)
                                                 : dCreateSphere(nullptr, s.radius_mm));
         break;
-      default: body_geoms_.push_back(dCreateSphere(nullptr, s.radius_mm)); break;
+      default:
+        body_geoms_.push_back(dCreateSphere(nullptr, s.radius_mm));
+        break;
     }
   }
   probe_sphere_ = dCreateSphere(nullptr, 1.0);
@@ -212,14 +225,17 @@ bool OdeWorld::pointInPrimitive(const Vec3& p_W, int obstacle) const {
       const Vec3 p = o.X_OW * p_W;
       return (p.cwiseAbs().array() <= 0.5 * s.size_mm.array() + kTouch_mm).all();
     }
-    case ShapeType::kSphere: return dGeomSpherePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
-    case ShapeType::kCapsule: return dGeomCapsulePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
+    case ShapeType::kSphere:
+      return dGeomSpherePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
+    case ShapeType::kCapsule:
+      return dGeomCapsulePointDepth(g, p_W.x(), p_W.y(), p_W.z()) >= -kTouch_mm;
     case ShapeType::kCylinder: {
       // ODE 0.16 has no cylinder point depth.
       const Vec3 p = o.X_OW * p_W;
       return std::hypot(p.x(), p.y()) <= s.radius_mm + kTouch_mm && std::abs(p.z()) <= 0.5 * s.length_mm + kTouch_mm;
     }
-    case ShapeType::kMesh: break;
+    case ShapeType::kMesh:
+      break;
   }
   return false;
 }

@@ -120,7 +120,7 @@ class OdeWorld final : public CollisionBackend {
     Vec3 b = Vec3::Zero();
     double radius_mm = 0.0;
     Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  // box
-    Vec3 half_mm = Vec3::Zero();                              // box
+    Vec3 half_mm = Vec3::Zero();                             // box
   };
   Probe bodyProbe(int shape) const;
   static Probe sphereProbe(const Vec3& center_W, double radius_mm);

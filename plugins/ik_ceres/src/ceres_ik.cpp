@@ -39,8 +39,7 @@ int iterationsOf(const ceres::Solver::Summary& summary) {
 
 }  // namespace
 
-CeresIk::CeresIk(const IkSetup& setup, const PluginOptions& options)
-    : CeresIk(setup.model, parseOptions(options)) {}
+CeresIk::CeresIk(const IkSetup& setup, const PluginOptions& options) : CeresIk(setup.model, parseOptions(options)) {}
 
 CeresIk::CeresIk(std::shared_ptr<const ManikinModel> model, const Options& options)
     : model_(std::move(model)),

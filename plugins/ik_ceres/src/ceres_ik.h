@@ -38,9 +38,9 @@
 
 #include <memory>
 
-#include "options.h"
 #include "ik_cost.h"
 #include "narrowgap/ik_solver.h"
+#include "options.h"
 #include "target_errors.h"
 
 namespace narrowgap::ik_ceres {
@@ -102,8 +102,7 @@ class CeresIk final : public IkSolver {
   void unpin();
   // One Levenberg-Marquardt run from x_ with `weights`, at most `iterations`,
   // from trust region `radius`.
-  ceres::Solver::Summary runStage(const IkProblem& problem, const IkWeights& weights, int iterations,
-                                  double radius);
+  ceres::Solver::Summary runStage(const IkProblem& problem, const IkWeights& weights, int iterations, double radius);
 
   std::shared_ptr<const ManikinModel> model_;
   Options options_;
@@ -111,10 +110,10 @@ class CeresIk final : public IkSolver {
   std::unique_ptr<ceres::Context> context_;
   std::unique_ptr<IkCost> cost_;
   std::unique_ptr<ceres::Problem> problem_;
-  std::vector<double> x_;     // free joint values, the Ceres parameter block
-  Eigen::VectorXd q_warm_;    // the warm start: every non-free joint comes from here
-  KinematicsData data_;       // for measuring the result
-  TargetErrors errors_;       // of the last measure()
+  std::vector<double> x_;   // free joint values, the Ceres parameter block
+  Eigen::VectorXd q_warm_;  // the warm start: every non-free joint comes from here
+  KinematicsData data_;     // for measuring the result
+  TargetErrors errors_;     // of the last measure()
   StageStop stop_{*this};
   std::unique_ptr<ceres::SubsetManifold> pinned_manifold_;
   std::vector<double> residuals_, jacobian_;  // scratch of pinBlockingBounds()

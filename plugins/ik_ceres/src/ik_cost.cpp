@@ -11,9 +11,12 @@ using RowMajorMap = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dyna
 
 int orientationRows(FrameTarget::Orientation orientation) {
   switch (orientation) {
-    case FrameTarget::Orientation::kNone: return 0;
-    case FrameTarget::Orientation::kFull: return 3;
-    case FrameTarget::Orientation::kVerticalAxisFree: return 2;
+    case FrameTarget::Orientation::kNone:
+      return 0;
+    case FrameTarget::Orientation::kFull:
+      return 3;
+    case FrameTarget::Orientation::kVerticalAxisFree:
+      return 2;
   }
   return 0;
 }
@@ -70,8 +73,7 @@ bool IkLayout::operator==(const IkLayout& o) const {
   return balance_row == o.balance_row && self_slots == o.self_slots && num_residuals == o.num_residuals;
 }
 
-IkCost::IkCost(const ManikinModel& model, IkLayout layout)
-    : model_(model), layout_(std::move(layout)), data_(model) {
+IkCost::IkCost(const ManikinModel& model, IkLayout layout) : model_(model), layout_(std::move(layout)), data_(model) {
   set_num_residuals(layout_.num_residuals);
   mutable_parameter_block_sizes()->push_back(static_cast<int>(layout_.free.size()));
   shape_moves_.assign(model_.body.shapes.size(), 0);

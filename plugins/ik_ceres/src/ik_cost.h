@@ -38,9 +38,9 @@ struct IkLayout {
   std::vector<int> free;  // moving joints: sorted, unique, lower < upper
   std::vector<TargetRows> targets;
   int comfort_row = 0;
-  int balance_row = -1;        // -1: no balance term
+  int balance_row = -1;  // -1: no balance term
   int obstacle_row = 0;
-  std::vector<int> avoid;      // body shape per obstacle row
+  std::vector<int> avoid;  // body shape per obstacle row
   int self_row = 0;
   int self_slots = 0;
   int num_residuals = 0;
@@ -54,12 +54,12 @@ struct IkLayout {
 
 // Weights that may change between solves and stages without a new layout.
 struct IkWeights {
-  double target_sqrt = 100.0;       // per mm
+  double target_sqrt = 100.0;  // per mm
   double orientation_length_mm = 100.0;
-  double comfort_scale = 1.0;       // multiplies sqrt(comfort_weight)
-  double balance_sqrt = 1.0;        // per mm
-  double repulsive_scale = 1.0;     // multiplies eta, for obstacles
-  double self_scale = 1.0;          // multiplies eta, for self-collision pairs
+  double comfort_scale = 1.0;    // multiplies sqrt(comfort_weight)
+  double balance_sqrt = 1.0;     // per mm
+  double repulsive_scale = 1.0;  // multiplies eta, for obstacles
+  double self_scale = 1.0;       // multiplies eta, for self-collision pairs
   double distance_floor_mm = 1.0;
 };
 

@@ -10,9 +10,9 @@
 #include <span>
 
 #include "evaluation.h"
-#include "options.h"
 #include "narrowgap/ik_solver.h"
 #include "null_space_step.h"
+#include "options.h"
 
 namespace narrowgap::ik_gradient {
 
@@ -22,14 +22,12 @@ class DampedSolve {
 
   // Solves `problem` (checked) over `free_joints` (distinct, in range) from
   // the warm start q; writes only q[free_joints].
-  IkResult run(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
-               Eigen::VectorXd& q);
+  IkResult run(const IkProblem& problem, std::span<const int> free_joints, const Options& options, Eigen::VectorXd& q);
 
  private:
   enum class Next { kContinue, kStop };
 
-  void start(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
-             Eigen::VectorXd& q);
+  void start(const IkProblem& problem, std::span<const int> free_joints, const Options& options, Eigen::VectorXd& q);
   // One step from the current iterate: compute, try, accept or reject.
   Next iterate(Eigen::VectorXd& q);
   // Evaluates q_trial_ into *trial_ (one iteration).

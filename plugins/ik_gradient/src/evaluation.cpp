@@ -17,8 +17,8 @@ constexpr double kDegreesPerRadian = 57.29577951308232;
 
 ProblemEvaluator::ProblemEvaluator(const ManikinModel& model) : model_(model), com_(model) {}
 
-void ProblemEvaluator::configure(const IkProblem& problem, std::span<const int> free_joints,
-                                 const Options& options, std::span<Evaluation> evals) {
+void ProblemEvaluator::configure(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
+                                 std::span<Evaluation> evals) {
   problem_ = &problem;
   options_ = options;
   free_ = free_joints;
@@ -32,10 +32,9 @@ void ProblemEvaluator::configure(const IkProblem& problem, std::span<const int> 
     m_ += frameTaskRows(problem.targets[t]);
   }
   // Orientation rows weigh against mm rows as their tolerances do.
-  orientation_scale_mm_ =
-      problem.orientation_tolerance_rad > 0.0
-          ? std::clamp(problem.position_tolerance_mm / problem.orientation_tolerance_rad, 1.0, 1e4)
-          : kDegreesPerRadian;
+  orientation_scale_mm_ = problem.orientation_tolerance_rad > 0.0
+                              ? std::clamp(problem.position_tolerance_mm / problem.orientation_tolerance_rad, 1.0, 1e4)
+                              : kDegreesPerRadian;
 
   const bool repulsion = problem.world && problem.repulsive.eta > 0.0 && problem.repulsive.d_star_mm > 0.0;
   avoid_obstacles_ = repulsion && !problem.avoid_shapes.empty();
@@ -111,8 +110,8 @@ void ProblemEvaluator::evaluateTargets(Evaluation& ev) {
   for (std::size_t t = 0; t < problem_->targets.size(); ++t) {
     const FrameTarget& target = problem_->targets[t];
     const int rows = frameTaskRows(target);
-    const FrameTaskError err = frameTaskResidual(target, ev.kin.X_WF[target.frame], orientation_scale_mm_,
-                                                 ev.e.segment(row_offset_[t], rows));
+    const FrameTaskError err =
+        frameTaskResidual(target, ev.kin.X_WF[target.frame], orientation_scale_mm_, ev.e.segment(row_offset_[t], rows));
     frameJacobian(model_, ev.kin, target.frame, J_frame_);
     frameTaskJacobian(target, J_frame_, free_, orientation_scale_mm_, ev.J.middleRows(row_offset_[t], rows));
     const bool met = err.position_mm <= problem_->position_tolerance_mm &&
@@ -157,8 +156,8 @@ void ProblemEvaluator::evaluateDistances(Evaluation& ev) {
   if (avoid_obstacles_) {
     p.world->bodyDistances(query_, body_distances_);
     for (const ShapeDistance& sd : body_distances_) {
-      const auto rr = repulsiveResidual(sd.distance_mm, p.repulsive.eta, p.repulsive.d_star_mm,
-                                        options_.min_distance_mm);
+      const auto rr =
+          repulsiveResidual(sd.distance_mm, p.repulsive.eta, p.repulsive.d_star_mm, options_.min_distance_mm);
       if (rr.dr_dd == 0.0 || !valid(sd.shape)) continue;
       pointJacobian(model_, ev.kin, model_.body.shapes[sd.shape].link, sd.p_W_shape, J_point_);
       addDistanceRow(ev, rr.r, rr.dr_dd, sd.normal_W, false);
@@ -167,8 +166,8 @@ void ProblemEvaluator::evaluateDistances(Evaluation& ev) {
   if (avoid_self_) {
     p.world->selfDistances(p.repulsive.d_star_mm, self_distances_);
     for (const ShapeDistance& sd : self_distances_) {
-      const auto rr = repulsiveResidual(sd.distance_mm, p.repulsive.eta, p.repulsive.d_star_mm,
-                                        options_.min_distance_mm);
+      const auto rr =
+          repulsiveResidual(sd.distance_mm, p.repulsive.eta, p.repulsive.d_star_mm, options_.min_distance_mm);
       if (rr.dr_dd == 0.0 || !valid(sd.shape) || !valid(sd.obstacle)) continue;
       pointJacobian(model_, ev.kin, model_.body.shapes[sd.shape].link, sd.p_W_shape, J_point_);
       pointJacobian(model_, ev.kin, model_.body.shapes[sd.obstacle].link, sd.p_W_obstacle, J_point_b_);

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "center_of_mass.h"
-#include "options.h"
 #include "narrowgap/collision_world.h"
 #include "narrowgap/ik_solver.h"
 #include "narrowgap/manikin/kinematics.h"
+#include "options.h"
 
 namespace narrowgap::ik_gradient {
 
@@ -26,8 +26,8 @@ struct Evaluation {
   Eigen::MatrixXd A;  // Gauss-Newton rows of the balance and distance residuals (first k used)
   Eigen::VectorXd r;  // those residuals
   int k = 0;
-  double f = 0.0;    // secondary objective
-  double phi = 0.0;  // |e|^2
+  double f = 0.0;     // secondary objective
+  double phi = 0.0;   // |e|^2
   double e_l1 = 0.0;  // sum of |e_i|, for the merit function f + rho |e|_1
   bool all_met = false;
   bool finite = true;

@@ -6,9 +6,12 @@ namespace narrowgap::ik_gradient {
 
 int frameTaskRows(const FrameTarget& target) {
   switch (target.orientation) {
-    case FrameTarget::Orientation::kNone: return 3;
-    case FrameTarget::Orientation::kVerticalAxisFree: return 5;
-    case FrameTarget::Orientation::kFull: return 6;
+    case FrameTarget::Orientation::kNone:
+      return 3;
+    case FrameTarget::Orientation::kVerticalAxisFree:
+      return 5;
+    case FrameTarget::Orientation::kFull:
+      return 6;
   }
   return 3;
 }
@@ -23,14 +26,15 @@ Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
 
 }  // namespace
 
-FrameTaskError frameTaskResidual(const FrameTarget& target, const Eigen::Isometry3d& X_WF,
-                                 double orientation_scale_mm, Eigen::Ref<Eigen::VectorXd> e) {
+FrameTaskError frameTaskResidual(const FrameTarget& target, const Eigen::Isometry3d& X_WF, double orientation_scale_mm,
+                                 Eigen::Ref<Eigen::VectorXd> e) {
   FrameTaskError err;
   e.head<3>() = target.p_W - X_WF.translation();
   err.position_mm = e.head<3>().norm();
   const Eigen::Matrix3d R_WF = X_WF.linear();
   switch (target.orientation) {
-    case FrameTarget::Orientation::kNone: break;
+    case FrameTarget::Orientation::kNone:
+      break;
     case FrameTarget::Orientation::kFull: {
       const Eigen::Vector3d w = rotationVector(target.R_W * R_WF.transpose());
       err.orientation_rad = w.norm();

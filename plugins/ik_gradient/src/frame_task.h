@@ -27,8 +27,8 @@ struct FrameTaskError {
 // Writes the desired correction (target minus current; rotation vector in W
 // taking the current orientation to the target one) into e, which has
 // frameTaskRows(target) entries. X_WF is the frame's current pose.
-FrameTaskError frameTaskResidual(const FrameTarget& target, const Eigen::Isometry3d& X_WF,
-                                 double orientation_scale_mm, Eigen::Ref<Eigen::VectorXd> e);
+FrameTaskError frameTaskResidual(const FrameTarget& target, const Eigen::Isometry3d& X_WF, double orientation_scale_mm,
+                                 Eigen::Ref<Eigen::VectorXd> e);
 
 // Rows of the task Jacobian over the free joints: J_rows(r, i) is the rate of
 // the current value of row r with respect to q[free_joints[i]], from J_WF, the

@@ -33,8 +33,8 @@
 
 #include <memory>
 
-#include "options.h"
 #include "narrowgap/ik_solver.h"
+#include "options.h"
 
 namespace narrowgap::ik_gradient {
 

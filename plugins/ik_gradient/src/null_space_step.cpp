@@ -94,9 +94,9 @@ bool NullSpaceStep::compute(const StepProblem& p) {
     bool stopped = false;
     for (int i = 0; i < n_; ++i) {
       if (winv_[i] == 0.0) continue;
-      const double bound = dq_[i] > (*p.room_upper)[i] ? (*p.room_upper)[i]
+      const double bound = dq_[i] > (*p.room_upper)[i]   ? (*p.room_upper)[i]
                            : dq_[i] < (*p.room_lower)[i] ? (*p.room_lower)[i]
-                                                          : dq_[i];
+                                                         : dq_[i];
       if (bound == dq_[i]) continue;
       dq_fixed_[i] = bound;
       winv_[i] = 0.0;

@@ -24,10 +24,7 @@ void rangedOptions(O& o, Visit&& visit) {
 
 }  // namespace
 
-void Options::validate() const {
-  rangedOptions(*this, OptionRangeCheck{});
-
-}
+void Options::validate() const { rangedOptions(*this, OptionRangeCheck{}); }
 
 Options parseOptions(const PluginOptions& options) {
   Options o;

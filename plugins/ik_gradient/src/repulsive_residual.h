@@ -10,8 +10,8 @@
 namespace narrowgap::ik_gradient {
 
 struct RepulsiveResidual {
-  double r = 0.0;       // residual, sqrt(eta) per mm
-  double dr_dd = 0.0;   // its derivative with respect to the signed distance d
+  double r = 0.0;      // residual, sqrt(eta) per mm
+  double dr_dd = 0.0;  // its derivative with respect to the signed distance d
 };
 
 // d, d_star, d_min in mm; zero residual for d >= d_star.

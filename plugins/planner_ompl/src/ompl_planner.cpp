@@ -233,8 +233,7 @@ PathResult checkedResult(SphereProbe& probe, const Polyline& path, double resolu
 }
 
 // The settings shared by the route searches and the optimizing planner.
-SearchSettings routeSearchSettings(const PathRequest& request, const Options& options,
-                                   SphereProbe& probe) {
+SearchSettings routeSearchSettings(const PathRequest& request, const Options& options, SphereProbe& probe) {
   SearchSettings search;
   search.algorithm = "RRTConnect";
   search.range_mm = options.range_mm;
@@ -292,9 +291,8 @@ Polyline shortenedRoute(SphereProbe& probe, const Polyline& found, const SearchS
 // RRTConnect route is whichever way round the obstacles its trees happened
 // to meet (over a panel rather than through its slot); the shortest of
 // several independent ones is the route a hand would take.
-Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest& request,
-                    const Options& options, SearchSettings search, const Deadline& deadline,
-                    double time_limit) {
+Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest& request, const Options& options,
+                    SearchSettings search, const Deadline& deadline, double time_limit) {
   const Eigen::Vector3d& start = request.start_W;
   const Eigen::Vector3d& goal = request.goal_W;
   Route out;
@@ -335,8 +333,8 @@ Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest
     if (best_length <= kGoodEnoughRatio * direct || deadline.passed()) break;
   }
   out.note = first_summary + "; shortest of " + std::to_string(found) + " route(s) in " + std::to_string(tried) +
-             " searches: " + mm(best_length) + " mm (longest " + mm(longest) + " mm, straight distance " +
-             mm(direct) + " mm)";
+             " searches: " + mm(best_length) + " mm (longest " + mm(longest) + " mm, straight distance " + mm(direct) +
+             " mm)";
   return out;
 }
 
@@ -344,8 +342,8 @@ Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest
 // drawing a share of its samples around the feasible one: alone, RRT*, BIT*
 // and PRM* rarely find a narrow passage within seconds. Its path replaces the
 // route's unless it lengthens it by more than max_stretch.
-void optimizeRoute(SphereProbe& probe, const PathRequest& request, const Options& options,
-                   const SearchSettings& search, const Deadline& deadline, Route& route) {
+void optimizeRoute(SphereProbe& probe, const PathRequest& request, const Options& options, const SearchSettings& search,
+                   const Deadline& deadline, Route& route) {
   const double resolution = search.check_resolution_mm;
   SearchSettings optimize = search;
   optimize.algorithm = options.algorithm;
@@ -362,12 +360,13 @@ void optimizeRoute(SphereProbe& probe, const PathRequest& request, const Options
                   mm(100.0 * options.max_stretch) + " %)";
   } else if (outcome.solved && checkPath(probe, outcome.path, resolution).free) {
     // Shortcuts judged by the objective keep what the optimizer gained.
-    const Polyline simplified = simplifyWithOmpl(probe, outcome.path, optimize, options.simplify_rounds, true, deadline);
+    const Polyline simplified =
+        simplifyWithOmpl(probe, outcome.path, optimize, options.simplify_rounds, true, deadline);
     route.path = checkPath(probe, simplified, resolution).free ? simplified : outcome.path;
     route.note += "; " + options.algorithm + " optimised it (" + std::to_string(outcome.iterations) + " iterations)";
   } else {
-    route.note += "; " + options.algorithm + " found no path of its own (" + std::to_string(outcome.iterations) +
-                  " iterations)";
+    route.note +=
+        "; " + options.algorithm + " found no path of its own (" + std::to_string(outcome.iterations) + " iterations)";
   }
   route.stopped_by_time = route.stopped_by_time || outcome.stopped_by_time;
 }
@@ -375,8 +374,8 @@ void optimizeRoute(SphereProbe& probe, const PathRequest& request, const Options
 // Clearance, traded against length: the smoothing may lengthen the route
 // by max_stretch at most, so that it does not become a detour of its own.
 // Returns the route unchanged (and says so in its note) otherwise.
-Polyline smoothedRoute(SphereProbe& probe, const Options& options, double preferred,
-                       const Deadline& deadline, Route& route) {
+Polyline smoothedRoute(SphereProbe& probe, const Options& options, double preferred, const Deadline& deadline,
+                       Route& route) {
   const double resolution = options.check_resolution_mm;
   SmoothingSettings smoothing;
   smoothing.preferred_clearance_mm = preferred;
@@ -389,8 +388,8 @@ Polyline smoothedRoute(SphereProbe& probe, const Options& options, double prefer
   for (const Polyline* candidate : {&reduced, &smoothed}) {
     if (pathLength(*candidate) <= longest && checkPath(probe, *candidate, resolution).free) return *candidate;
   }
-  route.note += "; clearance smoothing left out (it lengthened the route by more than " +
-                mm(100.0 * options.max_stretch) + " %)";
+  route.note +=
+      "; clearance smoothing left out (it lengthened the route by more than " + mm(100.0 * options.max_stretch) + " %)";
   return route.path;
 }
 
@@ -399,8 +398,7 @@ Polyline smoothedRoute(SphereProbe& probe, const Options& options, double prefer
 OmplPlanner::OmplPlanner(const PlannerSetup& setup, const PluginOptions& options)
     : OmplPlanner(setup, parseOptions(options)) {}
 
-OmplPlanner::OmplPlanner(const PlannerSetup& setup, const Options& options)
-    : setup_(setup), options_(options) {}
+OmplPlanner::OmplPlanner(const PlannerSetup& setup, const Options& options) : setup_(setup), options_(options) {}
 
 PlannerCapabilities OmplPlanner::capabilities() const {
   PlannerCapabilities caps;

@@ -11,8 +11,8 @@
 
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
-#include "narrowgap/run/study_setup.h"
 #include "narrowgap/plugin/registry.h"
+#include "narrowgap/run/study_setup.h"
 
 namespace narrowgap {
 namespace {
@@ -178,8 +178,8 @@ TEST(InsertionSteps, WholeHandPassesAFlatSlotFlatAndNotOnEdge) {
   const Eigen::Vector3d p_TS(560, -200, 1100), p_NS(660, -200, 1100);  // 40 mm before the face, 40 mm behind the back
   const auto arrived = [](const Eigen::Vector3d& tip) { return tip.x() >= 650.0; };
   const auto sweep = [&](double theta_deg) {
-    const Eigen::Matrix3d R = insertionOrientation(p_NS - p_TS, theta_deg * kDeg, side, {0, 1, 0}, hand.distal_EF,
-                                                   hand.palmar_EF);
+    const Eigen::Matrix3d R =
+        insertionOrientation(p_NS - p_TS, theta_deg * kDeg, side, {0, 1, 0}, hand.distal_EF, hand.palmar_EF);
     return sweepRigidHand(*w.eval, hand, poses, R, p_TS, p_NS, arrived, 0.5, 25.0);
   };
   // Palm down or up: 33 mm in 45 mm, through.
@@ -226,9 +226,10 @@ TEST(InsertionSteps, DenseCheckFindsSelfContact) {
   // flexed forward and turned in): the forearm goes through the trunk.
   World w({});
   Eigen::VectorXd crossed = w.q;
-  for (const auto& [joint, value] :
-       {std::pair<const char*, double>{"JointRightShoulderFlexion", 40}, {"JointRightShoulderAbduction", -1000},
-        {"JointRightShoulderRotation", 1000}, {"JointRightElbow", 100}}) {
+  for (const auto& [joint, value] : {std::pair<const char*, double>{"JointRightShoulderFlexion", 40},
+                                     {"JointRightShoulderAbduction", -1000},
+                                     {"JointRightShoulderRotation", 1000},
+                                     {"JointRightElbow", 100}}) {
     const int i = w.model->jointIndex(joint);
     ASSERT_GE(i, 0) << joint;
     crossed[i] = std::clamp(value * kDeg, w.model->links[i].lower, w.model->links[i].upper);

@@ -32,8 +32,10 @@ TEST(FclMeshes, OpenMeshIsASurfaceEvenWhenSolidIsOn) {
   auto world = makeWorld(kPlugin, scene, bodyOf({Shape::sphere(5.0)}));
   const ShapeDistance d = only(*world, at(Vector3d(0, 0, 10)));
   EXPECT_GT(d.distance_mm, 0.0);
-  EXPECT_NEAR(d.distance_mm, conformance::segmentMeshDistance(Vector3d(0, 0, 10), Vector3d(0, 0, 10), *mesh,
-                                                              Isometry3d::Identity()) - 5.0, 1e-9);
+  EXPECT_NEAR(
+      d.distance_mm,
+      conformance::segmentMeshDistance(Vector3d(0, 0, 10), Vector3d(0, 0, 10), *mesh, Isometry3d::Identity()) - 5.0,
+      1e-9);
 }
 
 TEST(FclMeshes, InwardWoundClosedMeshIsStillSolid) {

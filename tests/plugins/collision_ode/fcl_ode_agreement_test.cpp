@@ -58,8 +58,8 @@ std::vector<Eigen::Isometry3d> randomPosesNearGap(const TwoBackends& s, std::mt1
   KinematicsData data(model);
   forwardKinematics(model, data, q);
   updateShapes(model, data);
-  const Eigen::Vector3d offset =
-      s.study.task.goal_mm + spread_mm * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) - data.X_WS[s.hand_shape].translation();
+  const Eigen::Vector3d offset = s.study.task.goal_mm + spread_mm * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) -
+                                 data.X_WS[s.hand_shape].translation();
   for (auto& X : data.X_WS) X.translation() += offset;
   return data.X_WS;
 }

@@ -79,8 +79,9 @@ TEST(OdeMeshes, DistancesToMeshesMatchTheReference) {
   int compared = 0;
   std::vector<ShapeDistance> out;
   for (int k = 0; k < 200; ++k) {
-    const std::vector<Isometry3d> X = {at(Vector3d(u(rng), u(rng), u(rng) * 0.5), angle(rng), Vector3d(u(rng), u(rng), 1)),
-                                       at(Vector3d(u(rng), u(rng), u(rng) * 0.5))};
+    const std::vector<Isometry3d> X = {
+        at(Vector3d(u(rng), u(rng), u(rng) * 0.5), angle(rng), Vector3d(u(rng), u(rng), 1)),
+        at(Vector3d(u(rng), u(rng), u(rng) * 0.5))};
     world->setBodyPoses(X);
     world->bodyDistances(DistanceQuery{}, out);
     ASSERT_EQ(out.size(), 2u);
@@ -168,7 +169,8 @@ TEST(OdeThreads, ClonesInParallelThreadsAnswerAsOneThreadDoes) {
 TEST(OdeInput, BadInputThrowsInsteadOfAborting) {
   expectBadGeometryThrows(kPlugin);
   // ODE asserts on non-finite input: it must be refused before reaching ODE.
-  auto world = makeWorld(kPlugin, sceneOf({{"ball", Shape::sphere(10.0), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)}));
+  auto world =
+      makeWorld(kPlugin, sceneOf({{"ball", Shape::sphere(10.0), at(Vector3d::Zero())}}), bodyOf({Shape::sphere(1.0)}));
   Isometry3d nan_pose = Isometry3d::Identity();
   nan_pose.translation().x() = std::nan("");
   EXPECT_THROW(world->setBodyPoses(std::span<const Isometry3d>(&nan_pose, 1)), std::invalid_argument);

@@ -16,7 +16,7 @@
 namespace narrowgap {
 namespace {
 
-constexpr double kPositionTolMm = 0.1;                            // IkProblem's default
+constexpr double kPositionTolMm = 0.1;                                 // IkProblem's default
 constexpr double kOrientationTolRad = 0.1 * 3.14159265358979 / 180.0;  // IkProblem's default
 constexpr int kCases = 40;
 

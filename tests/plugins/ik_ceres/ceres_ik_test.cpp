@@ -60,7 +60,7 @@ TEST(CeresIkOptions, UnknownOptionIsRejectedWithItsKeyAndPlace) {
 
 TEST(CeresIkOptions, BadValuesAreRejected) {
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"max_iterations", "-3"}, {"max_iterations", "ten"},       {"target_weight", "0"},
+      {"max_iterations", "-3"},          {"max_iterations", "ten"},  {"target_weight", "0"},
       {"linear_solver", "sparse_schur"}, {"final_stage_scale", "2"}, {"self_collision_slots", "1.5"}};
   for (const auto& [key, value] : bad) {
     PluginOptions o;
@@ -91,9 +91,7 @@ TEST(CeresIk, DenseQrSolvesToo) {
   EXPECT_TRUE(solver.solve(reach(*setup.model, {200, 0, 150}), q).converged());
 }
 
-TEST(CeresIk, NullModelIsRefused) {
-  EXPECT_THROW(CeresIk(IkSetup{}, PluginOptions{}), std::invalid_argument);
-}
+TEST(CeresIk, NullModelIsRefused) { EXPECT_THROW(CeresIk(IkSetup{}, PluginOptions{}), std::invalid_argument); }
 
 TEST(CeresIk, CloneIsIndependentOfTheOriginal) {
   const IkSetup setup = smallSetup();

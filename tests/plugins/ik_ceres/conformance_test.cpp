@@ -15,6 +15,6 @@ narrowgap::conformance::IkTolerances ceresTolerances() {
 }
 }  // namespace
 
-INSTANTIATE_IK_CONFORMANCE(Ceres, narrowgap::conformance::IkBackend{
-                                      "ceres", narrowgap::conformance::ikFactoryFromPlugin(NARROWGAP_IK_CERES_PLUGIN),
-                                      ceresTolerances(), {}});
+INSTANTIATE_IK_CONFORMANCE(
+    Ceres, narrowgap::conformance::IkBackend{
+               "ceres", narrowgap::conformance::ikFactoryFromPlugin(NARROWGAP_IK_CERES_PLUGIN), ceresTolerances(), {}});

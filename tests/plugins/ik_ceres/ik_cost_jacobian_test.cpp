@@ -30,10 +30,10 @@ struct JacobianCase {
     const std::vector<int> free = conformance::stanceFreeJoints(m, Side::kRight);
     problem = conformance::reachProblem(m, data, Side::kRight, FrameTarget::Orientation::kFull, free);
     problem.targets[0].p_W += Eigen::Vector3d(30, -20, 40);
-    problem.targets[0].R_W = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() *
-                             problem.targets[0].R_W;
-    problem.targets[1].R_W = Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, -1, 0.5).normalized()).toRotationMatrix() *
-                             problem.targets[1].R_W;
+    problem.targets[0].R_W =
+        Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix() * problem.targets[0].R_W;
+    problem.targets[1].R_W =
+        Eigen::AngleAxisd(0.2, Eigen::Vector3d(1, -1, 0.5).normalized()).toRotationMatrix() * problem.targets[1].R_W;
     problem.balance = true;
     problem.support_center_W = {150.0, 40.0};
     problem.support_radius_mm = 10.0;
@@ -100,8 +100,8 @@ TEST(IkCostJacobian, MatchesCentralDifferences) {
       for (int i = 0; i < m; ++i) {
         const double fd = (rp[i] - rm[i]) / (2 * h);
         const double an = J[i * n + k];
-        EXPECT_NEAR(an, fd, 1e-5 * (1.0 + std::abs(fd))) << "row " << i << ", free joint " << k << " ("
-                                                          << c.model->links[layout.free[k]].joint_name << ")";
+        EXPECT_NEAR(an, fd, 1e-5 * (1.0 + std::abs(fd)))
+            << "row " << i << ", free joint " << k << " (" << c.model->links[layout.free[k]].joint_name << ")";
       }
     }
   }

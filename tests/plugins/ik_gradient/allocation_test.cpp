@@ -8,8 +8,8 @@
 #include <cstdlib>
 
 #include "gradient_ik.h"
-#include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/ik_cases.h"
 #include "test_manikin.h"
 
 #if defined(__SANITIZE_ADDRESS__)

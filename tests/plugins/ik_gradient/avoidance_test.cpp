@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "gradient_ik.h"
-#include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/conformance/analytic_world.h"
+#include "narrowgap/conformance/ik_cases.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "test_manikin.h"
 
@@ -30,7 +30,8 @@ class GradientIkAvoidance : public ::testing::Test {
   }
 
   IkProblem reachFromHome(const Eigen::Vector3d& offset_W) const {
-    IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, home_), Side::kRight, FrameTarget::Orientation::kNone, free_);
+    IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, home_), Side::kRight,
+                                            FrameTarget::Orientation::kNone, free_);
     p.targets[0].p_W += offset_W;
     return p;
   }

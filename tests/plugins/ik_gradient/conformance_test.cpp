@@ -2,7 +2,6 @@
 // interface's default tolerances.
 #include "narrowgap/conformance/ik_suite.h"
 
-INSTANTIATE_IK_CONFORMANCE(Gradient, narrowgap::conformance::IkBackend{
-                                         "gradient",
-                                         narrowgap::conformance::ikFactoryFromPlugin(NARROWGAP_IK_GRADIENT_PLUGIN),
-                                         {}, {}});
+INSTANTIATE_IK_CONFORMANCE(
+    Gradient, narrowgap::conformance::IkBackend{
+                  "gradient", narrowgap::conformance::ikFactoryFromPlugin(NARROWGAP_IK_GRADIENT_PLUGIN), {}, {}});

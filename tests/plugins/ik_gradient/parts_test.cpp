@@ -18,8 +18,8 @@
 namespace narrowgap::ik_gradient {
 namespace {
 
-using testing::buildTestManikin;
 using conformance::kinematicsAt;
+using testing::buildTestManikin;
 
 Eigen::VectorXd residualAt(const ManikinModel& model, const Eigen::VectorXd& q, const FrameTarget& target,
                            double scale) {
@@ -126,8 +126,9 @@ TEST(RepulsiveResidual, IsEquationThreeAndSmoothBelowTheMinimum) {
   const double step = 1e-7;
   for (double d : {-5.0, 0.0, 0.5, 1.0, 3.0, 15.0}) {
     const RepulsiveResidual rr = repulsiveResidual(d, eta, d_star, d_min);
-    const double fd = (repulsiveResidual(d + step, eta, d_star, d_min).r -
-                       repulsiveResidual(d - step, eta, d_star, d_min).r) / (2 * step);
+    const double fd =
+        (repulsiveResidual(d + step, eta, d_star, d_min).r - repulsiveResidual(d - step, eta, d_star, d_min).r) /
+        (2 * step);
     EXPECT_NEAR(rr.dr_dd, fd, 1e-5 * std::abs(fd)) << d;
     EXPECT_LT(rr.dr_dd, 0.0) << d;
   }

@@ -42,8 +42,8 @@ TEST_F(GradientIkPlugin, CreatesASolverThatSolves) {
               caps.self_collision_avoidance);
   const ManikinModel& model = *setup_.model;
   const Eigen::VectorXd home = testing::testStandingConfiguration(model);
-  IkProblem p = conformance::reachProblem(model, conformance::kinematicsAt(model, home), Side::kRight, FrameTarget::Orientation::kNone,
-                                    testing::rightArmFreeJoints(model));
+  IkProblem p = conformance::reachProblem(model, conformance::kinematicsAt(model, home), Side::kRight,
+                                          FrameTarget::Orientation::kNone, testing::rightArmFreeJoints(model));
   p.targets[0].p_W += Eigen::Vector3d(200.0, 0.0, 150.0);
   Eigen::VectorXd q = home;
   EXPECT_TRUE(solver->solve(p, q).converged());

@@ -48,7 +48,8 @@ TEST_F(GradientIkSolve, RandomTargetsAreMetFromANearbyWarmStart) {
   for (int i = 0; i < cases; ++i) {
     const auto orientation = i % 2 ? FrameTarget::Orientation::kFull : FrameTarget::Orientation::kNone;
     const Eigen::VectorXd q_goal = conformance::randomConfiguration(*model_, home_, free_, rng, 300.0);
-    const IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, q_goal), Side::kRight, orientation, free_);
+    const IkProblem p =
+        conformance::reachProblem(*model_, kinematicsAt(*model_, q_goal), Side::kRight, orientation, free_);
     Eigen::VectorXd q = conformance::perturbed(*model_, q_goal, free_, rng, 0.2, 20.0);
     const Eigen::VectorXd q_in = q;
     const IkResult r = solver_->solve(p, q);
@@ -77,8 +78,10 @@ TEST_F(GradientIkSolve, ColdReachesFromHomeConvergeAndKeepTheFoot) {
     EXPECT_LE((done.X_WF[model_->right_foot.sole].translation() - p_sole).norm(), p.position_tolerance_mm + 1e-9);
     EXPECT_LE(measureTarget(*model_, q, p.targets[1]).orientation_rad, p.orientation_tolerance_rad + 1e-9);
     EXPECT_LE(measureTarget(*model_, q, p.targets[0]).position_mm, p.position_tolerance_mm + 1e-9);
-    EXPECT_NEAR(r.position_error_mm, std::max(measureTarget(*model_, q, p.targets[0]).position_mm,
-                                              measureTarget(*model_, q, p.targets[1]).position_mm), 1e-9);
+    EXPECT_NEAR(r.position_error_mm,
+                std::max(measureTarget(*model_, q, p.targets[0]).position_mm,
+                         measureTarget(*model_, q, p.targets[1]).position_mm),
+                1e-9);
   }
 }
 
@@ -116,8 +119,10 @@ TEST_F(GradientIkSolve, UnreachableTargetIsAStatusAndLimitsHold) {
   ASSERT_EQ(r.targets_met.size(), 2u);
   EXPECT_FALSE(r.targets_met[0]);
   EXPECT_GT(r.position_error_mm, p.position_tolerance_mm);
-  EXPECT_NEAR(r.position_error_mm, std::max(measureTarget(*model_, q, p.targets[0]).position_mm,
-                                            measureTarget(*model_, q, p.targets[1]).position_mm), 1e-6);
+  EXPECT_NEAR(r.position_error_mm,
+              std::max(measureTarget(*model_, q, p.targets[0]).position_mm,
+                       measureTarget(*model_, q, p.targets[1]).position_mm),
+              1e-6);
   EXPECT_TRUE(withinLimits(*model_, q));
   EXPECT_TRUE(othersUnchanged(home_, q, free_));
   // The hand got as high as it can: well above where it started.
@@ -151,7 +156,8 @@ TEST_F(GradientIkSolve, OnlyFreeJointsMoveEvenWhenListedTwice) {
     Eigen::VectorXd base = home_;
     base[model_->right_hand.wrist_rotation] = std::nextafter(0.3, 1.0);
     const Eigen::VectorXd q_goal = conformance::randomConfiguration(*model_, base, arm, rng, 0.0);
-    IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, q_goal), Side::kRight, FrameTarget::Orientation::kNone, given);
+    IkProblem p = conformance::reachProblem(*model_, kinematicsAt(*model_, q_goal), Side::kRight,
+                                            FrameTarget::Orientation::kNone, given);
     p.targets.resize(1);
     Eigen::VectorXd q = conformance::perturbed(*model_, q_goal, arm, rng, 0.2, 0.0);
     const Eigen::VectorXd q_in = q;

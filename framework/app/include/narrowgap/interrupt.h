@@ -62,8 +62,7 @@ inline int interruptExitStatus(int signal_number) { return 128 + signal_number; 
 // callers higher up may add what was finished.
 class Interrupted : public std::runtime_error {
  public:
-  Interrupted(int signal_number, const std::string& message)
-      : std::runtime_error(message), signal_(signal_number) {}
+  Interrupted(int signal_number, const std::string& message) : std::runtime_error(message), signal_(signal_number) {}
   int signalNumber() const { return signal_; }
 
  private:

@@ -9,11 +9,11 @@
 #include <numbers>
 #include <set>
 
-#include "narrowgap/manikin/body_setup.h"
 #include "narrowgap/error.h"
+#include "narrowgap/manikin/body_setup.h"
 #include "narrowgap/manikin/builder.h"
-#include "narrowgap/manikin/manikin_file.h"
 #include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/manikin/manikin_file.h"
 #include "narrowgap/scene/rpy.h"
 #include "narrowgap/study/yaml_input.h"
 #include "yaml_reader.h"
@@ -171,8 +171,8 @@ class ManikinFileReader {
     r_.expectMap(n, key, {"xyz", "rpy"});
     if (has(n, "xyz")) X.translation() = r_.vector3(n["xyz"], childKey(key, "xyz"), "a position [x, y, z] in mm");
     if (has(n, "rpy")) {
-      X.linear() = rotationFromRpyDeg(
-          r_.vector3(n["rpy"], childKey(key, "rpy"), "angles [roll, pitch, yaw] in degrees"));
+      X.linear() =
+          rotationFromRpyDeg(r_.vector3(n["rpy"], childKey(key, "rpy"), "angles [roll, pitch, yaw] in degrees"));
     }
     return X;
   }

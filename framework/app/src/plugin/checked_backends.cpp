@@ -139,8 +139,8 @@ class CheckedIkSolver final : public IkSolver {
       guard_->fail("solve", "changed the size of q from " + std::to_string(size) + " to " + std::to_string(q.size()));
     }
     if (finite_start && !q.allFinite()) {
-      guard_->fail("solve", std::string("returned non-finite joint values (status ") + ikStatusName(result.status) +
-                                ")");
+      guard_->fail("solve",
+                   std::string("returned non-finite joint values (status ") + ikStatusName(result.status) + ")");
     }
     switch (result.status) {
       case IkStatus::kConverged:
@@ -189,7 +189,8 @@ class CheckedPathPlanner final : public PathPlanner {
             guard_->fail("plan", "returned a non-finite waypoint (number " + std::to_string(i) + ")");
           }
         }
-        if (!std::isfinite(result.length_mm)) guard_->fail("plan", "returned a path length of " + number(result.length_mm));
+        if (!std::isfinite(result.length_mm))
+          guard_->fail("plan", "returned a path length of " + number(result.length_mm));
         if (std::isnan(result.min_clearance_mm)) guard_->fail("plan", "returned a NaN clearance");
         break;
       case PathStatus::kNoPath:

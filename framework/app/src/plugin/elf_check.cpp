@@ -39,27 +39,43 @@ std::uint16_t hostMachine() {
 
 std::string machineName(std::uint16_t machine) {
   switch (machine) {
-    case EM_386: return "x86 (32-bit)";
-    case EM_X86_64: return "x86-64";
-    case EM_ARM: return "ARM (32-bit)";
-    case EM_AARCH64: return "AArch64";
-    case EM_PPC: return "PowerPC";
-    case EM_PPC64: return "PowerPC 64";
-    case EM_S390: return "IBM S/390";
-    case EM_MIPS: return "MIPS";
-    case EM_RISCV: return "RISC-V";
-    case EM_LOONGARCH: return "LoongArch";
-    default: return "ELF machine " + std::to_string(machine);
+    case EM_386:
+      return "x86 (32-bit)";
+    case EM_X86_64:
+      return "x86-64";
+    case EM_ARM:
+      return "ARM (32-bit)";
+    case EM_AARCH64:
+      return "AArch64";
+    case EM_PPC:
+      return "PowerPC";
+    case EM_PPC64:
+      return "PowerPC 64";
+    case EM_S390:
+      return "IBM S/390";
+    case EM_MIPS:
+      return "MIPS";
+    case EM_RISCV:
+      return "RISC-V";
+    case EM_LOONGARCH:
+      return "LoongArch";
+    default:
+      return "ELF machine " + std::to_string(machine);
   }
 }
 
 std::string typeName(std::uint16_t type) {
   switch (type) {
-    case ET_NONE: return "no file type";
-    case ET_REL: return "an object file (.o)";
-    case ET_EXEC: return "an executable";
-    case ET_CORE: return "a core dump";
-    default: return "ELF file type " + std::to_string(type);
+    case ET_NONE:
+      return "no file type";
+    case ET_REL:
+      return "an object file (.o)";
+    case ET_EXEC:
+      return "an executable";
+    case ET_CORE:
+      return "a core dump";
+    default:
+      return "ELF file type " + std::to_string(type);
   }
 }
 
@@ -134,13 +150,16 @@ std::optional<std::string> identRefusal(const File& file, std::uint64_t size) {
     return "truncated ELF file: " + bytes(size) + ", shorter than the ELF identification (16 bytes)";
   }
   if (ident[EI_CLASS] != kHostClass) {
-    const char* theirs = ident[EI_CLASS] == ELFCLASS32 ? "32-bit" : ident[EI_CLASS] == ELFCLASS64 ? "64-bit" : "unknown-class";
+    const char* theirs = ident[EI_CLASS] == ELFCLASS32   ? "32-bit"
+                         : ident[EI_CLASS] == ELFCLASS64 ? "64-bit"
+                                                         : "unknown-class";
     return std::string("a ") + theirs + " ELF file; this host loads " + (kHostClass == ELFCLASS64 ? "64" : "32") +
            "-bit libraries";
   }
   if (ident[EI_DATA] != kHostData) {
-    const char* theirs =
-        ident[EI_DATA] == ELFDATA2MSB ? "big-endian" : ident[EI_DATA] == ELFDATA2LSB ? "little-endian" : "unknown byte order";
+    const char* theirs = ident[EI_DATA] == ELFDATA2MSB   ? "big-endian"
+                         : ident[EI_DATA] == ELFDATA2LSB ? "little-endian"
+                                                         : "unknown byte order";
     return std::string("a ") + theirs + " ELF file; this host is " +
            (kHostData == ELFDATA2LSB ? "little-endian" : "big-endian");
   }
@@ -169,7 +188,8 @@ std::optional<std::string> readSections(const File& file, std::uint64_t size, co
                                         std::vector<Shdr>& sections) {
   std::uint64_t section_count = eh.e_shnum;
   if (eh.e_shoff == 0) return std::nullopt;
-  if (eh.e_shentsize != sizeof(Shdr)) return "corrupt ELF header: section header size " + std::to_string(eh.e_shentsize);
+  if (eh.e_shentsize != sizeof(Shdr))
+    return "corrupt ELF header: section header size " + std::to_string(eh.e_shentsize);
   if (section_count == 0) {  // extended numbering: the count is in section 0
     Shdr first{};
     if (!tableFits(eh.e_shoff, 1, sizeof(Shdr), size) || !file.readAt(&first, sizeof first, eh.e_shoff)) {
@@ -199,7 +219,8 @@ std::optional<std::string> segmentsRefusal(const File& file, std::uint64_t size,
     segment_count = sections[0].sh_info;
   }
   if (segment_count == 0) return std::string("no program headers: nothing to load");
-  if (eh.e_phentsize != sizeof(Phdr)) return "corrupt ELF header: program header size " + std::to_string(eh.e_phentsize);
+  if (eh.e_phentsize != sizeof(Phdr))
+    return "corrupt ELF header: program header size " + std::to_string(eh.e_phentsize);
   if (!tableFits(eh.e_phoff, segment_count, sizeof(Phdr), size)) {
     return truncated("the program header table", endOf(eh.e_phoff, tableBytes(segment_count, sizeof(Phdr))), size);
   }

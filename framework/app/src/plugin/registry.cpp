@@ -38,8 +38,8 @@ std::string kindKey(PluginKind kind) { return std::string("stack.") + pluginKind
 // that names the plugin and its file. A null instance is a plugin bug.
 template <typename Instance, typename Call>
 std::unique_ptr<Instance> createGuarded(const LoadedPlugin& plugin, Call&& call) {
-  const std::string creating = "creating a " + std::string(pluginKindName(plugin.kind)) + " instance (" +
-                               plugin.file.string() + ")";
+  const std::string creating =
+      "creating a " + std::string(pluginKindName(plugin.kind)) + " instance (" + plugin.file.string() + ")";
   std::unique_ptr<Instance> instance;
   try {
     instance = call();
@@ -186,8 +186,7 @@ std::unique_ptr<CollisionWorld> PluginRegistry::createCollision(const std::strin
 std::unique_ptr<IkSolver> PluginRegistry::createIk(const std::string& name, const IkSetup& setup,
                                                    const PluginOptions& options) const {
   const LoadedPlugin& p = require(PluginKind::kIk, name);
-  return detail::checkedIk(createGuarded<IkSolver>(p, [&] { return p.descriptor->create_ik(setup, options); }),
-                           p.name);
+  return detail::checkedIk(createGuarded<IkSolver>(p, [&] { return p.descriptor->create_ik(setup, options); }), p.name);
 }
 
 std::unique_ptr<PathPlanner> PluginRegistry::createPlanner(const std::string& name, const PlannerSetup& setup,

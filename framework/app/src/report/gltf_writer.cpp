@@ -3,10 +3,10 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <cstring>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "narrowgap/manikin/kinematics.h"
@@ -28,9 +28,9 @@ enum Material { kObstacle, kBody, kHand, kPath, kGap };
 
 json materials() {
   const auto pbr = [](const char* name, std::array<double, 4> rgba, double roughness) {
-    return json{{"name", name},
-                {"pbrMetallicRoughness",
-                 {{"baseColorFactor", rgba}, {"metallicFactor", 0.0}, {"roughnessFactor", roughness}}}};
+    return json{
+        {"name", name},
+        {"pbrMetallicRoughness", {{"baseColorFactor", rgba}, {"metallicFactor", 0.0}, {"roughnessFactor", roughness}}}};
   };
   json gap = pbr("gap_region", {0.15, 0.8, 0.3, 0.35}, 1.0);
   gap["alphaMode"] = "BLEND";
@@ -215,10 +215,10 @@ void addAnimation(GlbBuilder& b, const std::vector<int>& link_nodes,
       for (int c = 0; c < 4; ++c) rotations.push_back(static_cast<float>(q[c]));
     }
     const int sampler = static_cast<int>(samplers.size());
-    samplers.push_back({{"input", input}, {"output", b.addFloats(translations, 3, std::nullopt, false)},
-                        {"interpolation", "LINEAR"}});
-    samplers.push_back({{"input", input}, {"output", b.addFloats(rotations, 4, std::nullopt, false)},
-                        {"interpolation", "LINEAR"}});
+    samplers.push_back(
+        {{"input", input}, {"output", b.addFloats(translations, 3, std::nullopt, false)}, {"interpolation", "LINEAR"}});
+    samplers.push_back(
+        {{"input", input}, {"output", b.addFloats(rotations, 4, std::nullopt, false)}, {"interpolation", "LINEAR"}});
     channels.push_back({{"sampler", sampler}, {"target", {{"node", link_nodes[i]}, {"path", "translation"}}}});
     channels.push_back({{"sampler", sampler + 1}, {"target", {{"node", link_nodes[i]}, {"path", "rotation"}}}});
   }
@@ -264,13 +264,15 @@ std::string glbFile(const GltfContent& content) {
     const std::string name = shape.link_name + "_" + shapeTypeName(shape.shape.type) + std::to_string(s);
     json node = trs(shape.X_LS);
     node["name"] = name;
-    const int mesh = b.addMesh(name, tessellate(shape.shape, 20), isHandShape(model, static_cast<int>(s)) ? kHand : kBody);
+    const int mesh =
+        b.addMesh(name, tessellate(shape.shape, 20), isHandShape(model, static_cast<int>(s)) ? kHand : kBody);
     if (mesh >= 0) node["mesh"] = mesh;
     b.addChild(link_nodes[shape.link], b.addNode(node));
   }
 
   if (content.path_W.size() >= 2) {
-    b.addChild(root, b.addNode({{"name", "sphere_path"}, {"mesh", b.addLineStrip("sphere_path", content.path_W, kPath)}}));
+    b.addChild(root,
+               b.addNode({{"name", "sphere_path"}, {"mesh", b.addLineStrip("sphere_path", content.path_W, kPath)}}));
   }
   if (content.gap) {
     Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();

@@ -98,13 +98,16 @@ SurfaceMesh cylinder(double r, double length, int segments) {
     addVertex(m, Vector3f(0.0f, 0.0f, sign * h), n);
     for (int i = 0; i < segments; ++i) {
       const double phi = 2.0 * std::numbers::pi * i / segments;
-      addVertex(m, Vector3f(rf * static_cast<float>(std::cos(phi)), rf * static_cast<float>(std::sin(phi)), sign * h), n);
+      addVertex(m, Vector3f(rf * static_cast<float>(std::cos(phi)), rf * static_cast<float>(std::sin(phi)), sign * h),
+                n);
     }
     for (int i = 0; i < segments; ++i) {
       const auto a = centre + 1 + static_cast<std::uint32_t>(i);
       const auto b = centre + 1 + static_cast<std::uint32_t>((i + 1) % segments);
-      if (sign > 0.0f) addTriangle(m, centre, a, b);
-      else addTriangle(m, centre, b, a);
+      if (sign > 0.0f)
+        addTriangle(m, centre, a, b);
+      else
+        addTriangle(m, centre, b, a);
     }
   }
   return m;
@@ -132,11 +135,16 @@ SurfaceMesh triangleMesh(const TriangleMesh& mesh) {
 SurfaceMesh tessellate(const Shape& shape, int segments) {
   segments = std::max(6, segments);
   switch (shape.type) {
-    case ShapeType::kBox: return box(shape.size_mm);
-    case ShapeType::kSphere: return revolve(capsuleRings(shape.radius_mm, 0.0, segments), segments);
-    case ShapeType::kCapsule: return revolve(capsuleRings(shape.radius_mm, 0.5 * shape.length_mm, segments), segments);
-    case ShapeType::kCylinder: return cylinder(shape.radius_mm, shape.length_mm, segments);
-    case ShapeType::kMesh: return shape.mesh ? triangleMesh(*shape.mesh) : SurfaceMesh{};
+    case ShapeType::kBox:
+      return box(shape.size_mm);
+    case ShapeType::kSphere:
+      return revolve(capsuleRings(shape.radius_mm, 0.0, segments), segments);
+    case ShapeType::kCapsule:
+      return revolve(capsuleRings(shape.radius_mm, 0.5 * shape.length_mm, segments), segments);
+    case ShapeType::kCylinder:
+      return cylinder(shape.radius_mm, shape.length_mm, segments);
+    case ShapeType::kMesh:
+      return shape.mesh ? triangleMesh(*shape.mesh) : SurfaceMesh{};
   }
   return {};
 }

@@ -75,7 +75,10 @@ json motionJson(const ViewerContent& c, const ViewerMotion& motion) {
       least.push_back(std::isfinite(low) ? json(round(low, 0.01)) : json(nullptr));
     }
   }
-  return {{"label", motion.label}, {"poses", poses}, {"clearance", clearance}, {"least_clearance", least},
+  return {{"label", motion.label},
+          {"poses", poses},
+          {"clearance", clearance},
+          {"least_clearance", least},
           {"fingertip", fingertip}};
 }
 
@@ -110,8 +113,12 @@ json viewerJson(const ViewerContent& c) {
   }
   json path = json::array();
   for (const auto& p : c.path_W) path.push_back({round(p.x(), 0.01), round(p.y(), 0.01), round(p.z(), 0.01)});
-  json out = {{"obstacles", obstacles}, {"shapes", shapes}, {"motions", motions}, {"path", path},
-              {"clearance_cutoff", kViewerClearanceCutoffMm}, {"gap", nullptr}};
+  json out = {{"obstacles", obstacles},
+              {"shapes", shapes},
+              {"motions", motions},
+              {"path", path},
+              {"clearance_cutoff", kViewerClearanceCutoffMm},
+              {"gap", nullptr}};
   if (c.gap) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.linear() = rotationFromRpyDeg(c.gap->rpy_deg);

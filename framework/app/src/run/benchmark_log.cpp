@@ -95,8 +95,8 @@ void writeOmplBenchmarkLog(std::ostream& out, const BenchmarkExperiment& experim
   out << stacks.size() << " planners\n";
 
   static constexpr std::array<const char*, 7> kProperties = {
-      "time REAL",           "solved BOOLEAN",       "status ENUM",          "seed INTEGER",
-      "insertion depth REAL", "goal clearance REAL", "min clearance REAL"};
+      "time REAL",           "solved BOOLEAN",    "status ENUM", "seed INTEGER", "insertion depth REAL",
+      "goal clearance REAL", "min clearance REAL"};
   for (const std::string& stack : stacks) {
     std::vector<const StackRun*> mine;
     for (const StackRun& r : runs) {

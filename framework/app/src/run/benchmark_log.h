@@ -15,7 +15,7 @@ namespace narrowgap {
 
 // One run of one stack, as `compare` tabulates it.
 struct StackRun {
-  std::string stack;   // "collision/ik/planner"
+  std::string stack;  // "collision/ik/planner"
   std::uint64_t seed = 0;
   std::string status;  // "success", "no_plan" or "error"
   std::string reason;
@@ -31,7 +31,7 @@ struct BenchmarkExperiment {
   std::uint64_t seed = 0;  // the first run's seed
   int runs_per_stack = 0;
   double total_time_s = 0.0;
-  std::string setup;       // free text, e.g. the study file and its parameters
+  std::string setup;  // free text, e.g. the study file and its parameters
 };
 
 // Writes the log: the experiment, then each stack in `stacks` order with its

@@ -14,10 +14,10 @@
 #include "benchmark_log.h"
 #include "narrowgap/error.h"
 #include "narrowgap/interrupt.h"
+#include "narrowgap/report/html_report.h"
 #include "narrowgap/run/output_folder.h"
 #include "narrowgap/run/progress.h"
 #include "narrowgap/run/study_runner.h"
-#include "narrowgap/report/html_report.h"
 
 namespace narrowgap {
 namespace {
@@ -37,8 +37,8 @@ StackName parseStack(const std::string& text) {
   std::vector<std::string> parts;
   for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
   if (parts.size() != 3 || std::any_of(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); })) {
-    throw InputError("", 0, "--stacks", "expected collision/ik/planner plugin names such as fcl/ceres/ompl, got '" +
-                                            text + "'");
+    throw InputError("", 0, "--stacks",
+                     "expected collision/ik/planner plugin names such as fcl/ceres/ompl, got '" + text + "'");
   }
   return {parts[0], parts[1], parts[2]};
 }
@@ -78,8 +78,8 @@ json statsJson(const std::vector<double>& v) {
 std::string cell(const json& stats, int precision) {
   if (stats["median"].is_null()) return "-";
   std::ostringstream s;
-  s << std::fixed << std::setprecision(precision) << stats["median"].get<double>() << " ["
-    << stats["min"].get<double>() << ", " << stats["max"].get<double>() << "]";
+  s << std::fixed << std::setprecision(precision) << stats["median"].get<double>() << " [" << stats["min"].get<double>()
+    << ", " << stats["max"].get<double>() << "]";
   return s.str();
 }
 
@@ -235,7 +235,8 @@ std::string benchmarkLog(const Study& study, const CompareSettings& settings, co
 void printTable(std::ostream& log, const json& table, const fs::path& output_dir) {
   std::ostringstream out;
   out << std::left << std::setw(24) << "stack" << std::setw(10) << "success" << std::setw(26) << "time s [min, max]"
-      << std::setw(26) << "depth mm" << std::setw(26) << "goal clearance mm" << "min clearance mm\n";
+      << std::setw(26) << "depth mm" << std::setw(26) << "goal clearance mm"
+      << "min clearance mm\n";
   for (const json& t : table) {
     out << std::setw(24) << t["stack"].get<std::string>() << std::setw(10)
         << (std::to_string(t["successes"].get<int>()) + "/" + std::to_string(t["runs"].get<int>())) << std::setw(26)
@@ -255,8 +256,8 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
 
   const auto started = std::chrono::steady_clock::now();
   const std::string started_at = isoTimeNow();
-  CompareProgress p{settings, settings.quiet ? nullptr : settings.progress, {},
-                    static_cast<int>(stacks.size()) * settings.runs, 0};
+  CompareProgress p{
+      settings, settings.quiet ? nullptr : settings.progress, {}, static_cast<int>(stacks.size()) * settings.runs, 0};
   json table = json::array();
   // On a terminal each run's angle bar names the run; plain logs get a line per quarter of the runs too.
   ProgressBar bar(settings.progress_terminal ? nullptr : p.progress, false, "compare runs");

@@ -4,8 +4,8 @@
 // place, in output_write.cpp.
 #include "narrowgap/run/output_folder.h"
 
-#include <unistd.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -53,7 +53,6 @@ bool isPrefixOf(const fs::path& a, const fs::path& b) {
   return true;
 }
 
-
 // Where the scratch folder will be made, or the nearest folder that exists on
 // the way there: a folder and its scratch are tried there before any work, so
 // that a read-only place, /proc or /sys is refused before planning, not after.
@@ -71,7 +70,6 @@ void probeWritable(const OutputFolder& f) {
   }
   ::rmdir(probe.c_str());
 }
-
 
 }  // namespace
 
@@ -166,14 +164,16 @@ OutputFolder checkOutputFolder(const fs::path& dir, OutputKind kind, bool force)
   }
   if (!force) {
     const auto marker = readMarker(f.target);
-    const std::string what =
-        marker ? std::string("is the result folder of a narrowgap ") + kindName(marker->kind) + ", not of a " +
-                     kindName(kind)
-               : "holds files narrowgap did not write (" + listNames(f.target, f.foreign) + ")";
+    const std::string what = marker ? std::string("is the result folder of a narrowgap ") + kindName(marker->kind) +
+                                          ", not of a " + kindName(kind)
+                                    : "holds files narrowgap did not write (" + listNames(f.target, f.foreign) + ")";
     throw OutputError(folderName(f),
-                      what + ": narrowgap writes a result only into a new or empty folder or over one of its own "
-                             "results (marked by " + kResultMarkerName + "); choose another folder, or give --force "
-                             "to write beside these files (it then replaces only files it wrote itself)");
+                      what +
+                          ": narrowgap writes a result only into a new or empty folder or over one of its own "
+                          "results (marked by " +
+                          kResultMarkerName +
+                          "); choose another folder, or give --force "
+                          "to write beside these files (it then replaces only files it wrote itself)");
   }
   std::vector<std::string> names = outputFileNames(kind);
   names.push_back(kResultMarkerName);

@@ -29,11 +29,11 @@ constexpr std::uintmax_t kMaxLegacyResultBytes = 64u << 20;
 
 std::atomic<int> g_scratch_counter{0};
 
-
 // Whether `dir` is on another filesystem than its parent (a mount point, a
 // container's volume): rename cannot move a folder over it.
 bool isMountPoint(const fs::path& dir) {
-  struct stat here {}, above {};
+  struct stat here {
+  }, above{};
   return ::stat(dir.c_str(), &here) == 0 && ::stat(dir.parent_path().c_str(), &above) == 0 &&
          here.st_dev != above.st_dev;
 }
@@ -233,8 +233,9 @@ void cleanStaleScratch(const OutputFolder& f, OutputKind kind) {
 void refuseCollisions(const OutputFolder& f, const std::vector<std::string>& names) {
   for (const auto& name : names) {
     if (std::find(f.foreign.begin(), f.foreign.end(), name) != f.foreign.end()) {
-      throw OutputError(f.given, "holds '" + name + "', which narrowgap did not write; it never replaces such a file, "
-                                 "even with --force: choose another folder");
+      throw OutputError(f.given, "holds '" + name +
+                                     "', which narrowgap did not write; it never replaces such a file, "
+                                     "even with --force: choose another folder");
     }
   }
 }

@@ -131,8 +131,8 @@ void writeOutputFilesUnguarded(const fs::path& dir, OutputKind kind, const Outpu
   } else {
     makeFolder(f, f.target);
   }
-  const fs::path scratch = swap ? parent / (beside(f, "partial") + scratchSuffix())
-                                : f.target / (kInsideScratchPrefix + scratchSuffix());
+  const fs::path scratch =
+      swap ? parent / (beside(f, "partial") + scratchSuffix()) : f.target / (kInsideScratchPrefix + scratchSuffix());
   if (::mkdir(scratch.c_str(), 0777) != 0) {
     throw OutputError(f.given, "cannot write in " + scratch.parent_path().string() + ": " + systemReason(errno));
   }

@@ -1,16 +1,16 @@
 #include "narrowgap/run/result_writer.h"
 
 #include <iomanip>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
-#include "narrowgap/manikin/kinematics.h"
-#include "narrowgap/run/output_folder.h"
 #include "narrowgap/insertion/pose_evaluator.h"
+#include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/report/gltf_writer.h"
 #include "narrowgap/report/html_report.h"
 #include "narrowgap/report/viewer_data.h"
+#include "narrowgap/run/output_folder.h"
 
 namespace narrowgap {
 namespace {
@@ -62,7 +62,8 @@ json geometryJson(const ManikinModel& model, const Eigen::VectorXd& q) {
         g["rotation"] = r;
         break;
       }
-      case ShapeType::kMesh: break;
+      case ShapeType::kMesh:
+        break;
     }
     out.push_back(g);
   }
@@ -100,7 +101,8 @@ json anglesJson(const HandPlan& plan) {
                 {"ik_failures", a.ik_failures}};
     if (!a.note.empty()) row["note"] = a.note;
     if (!a.blocking_obstacle.empty()) {
-      row["blocked"] = {{"obstacle", a.blocking_obstacle}, {"hand_part", a.blocking_shape}, {"depth", a.blocked_depth_mm}};
+      row["blocked"] = {
+          {"obstacle", a.blocking_obstacle}, {"hand_part", a.blocking_shape}, {"depth", a.blocked_depth_mm}};
     }
     out.push_back(row);
   }
@@ -109,12 +111,12 @@ json anglesJson(const HandPlan& plan) {
 
 // The fields of one hand's best motion; null where nothing was planned.
 json handSummary(const Study& study, const ManikinModel& model, const HandPlan& plan, PoseEvaluator* eval) {
-  json out = {{"hand", sideName(plan.side)},
-              {"status", plan.success() ? "success" : "no_plan"},
-              {"success", plan.success()}};
+  json out = {
+      {"hand", sideName(plan.side)}, {"status", plan.success() ? "success" : "no_plan"}, {"success", plan.success()}};
   if (!plan.reason.empty()) out["reason"] = plan.reason;
   if (plan.alternatives.empty()) {
-    for (const char* key : {"best_theta", "insertion_depth", "min_signed_distance", "goal_clearance"}) out[key] = nullptr;
+    for (const char* key : {"best_theta", "insertion_depth", "min_signed_distance", "goal_clearance"})
+      out[key] = nullptr;
     return out;
   }
   const Motion& m = plan.alternatives.front();
@@ -172,8 +174,8 @@ std::vector<ViewerMotion> viewerMotions(const PreparedStudy& prepared, const Run
   }
   if (out.empty()) {
     const auto q_I = record.q_I.find(side);
-    out.push_back({"initial configuration (no motion planned)",
-                   {q_I != record.q_I.end() ? q_I->second : prepared.q_standing}});
+    out.push_back(
+        {"initial configuration (no motion planned)", {q_I != record.q_I.end() ? q_I->second : prepared.q_standing}});
   }
   return out;
 }
@@ -224,7 +226,8 @@ void addChosenPlan(json& out, const Study& study, const ManikinModel& model, con
                    PoseEvaluator& eval) {
   json summary = handSummary(study, model, chosen, &eval);
   for (auto it = summary.begin(); it != summary.end(); ++it) {
-    if (it.key() != "status" && it.key() != "success" && it.key() != "reason" && it.key() != "hand") out[it.key()] = *it;
+    if (it.key() != "status" && it.key() != "success" && it.key() != "reason" && it.key() != "hand")
+      out[it.key()] = *it;
   }
   out["angles"] = anglesJson(chosen);
   out["alternatives"] = alternativesJson(model, chosen);
@@ -264,8 +267,9 @@ void addSpherePath(json& out, const Study& study, const ManikinModel& model, con
       sphere_path["direct_distance"] = (study.task.goal_mm - p_I).norm();
     }
     const ReachBall& r = reach->second;
-    sphere_path["reach_bound"] = {{"center", vec(r.center_W)}, {"radius", r.radius_mm}, {"arm", r.arm_mm},
-                                  {"trunk", r.trunk_mm},       {"lean", r.lean_mm},     {"goal_inside", r.contains(study.task.goal_mm)}};
+    sphere_path["reach_bound"] = {{"center", vec(r.center_W)}, {"radius", r.radius_mm},
+                                  {"arm", r.arm_mm},           {"trunk", r.trunk_mm},
+                                  {"lean", r.lean_mm},         {"goal_inside", r.contains(study.task.goal_mm)}};
   }
 }
 
@@ -290,7 +294,8 @@ json resultJson(const Study& study, const PreparedStudy& prepared, const RunReco
   if (chosen) {
     addChosenPlan(out, study, model, *chosen, eval);
   } else {
-    for (const char* key : {"best_theta", "insertion_depth", "min_signed_distance", "goal_clearance"}) out[key] = nullptr;
+    for (const char* key : {"best_theta", "insertion_depth", "min_signed_distance", "goal_clearance"})
+      out[key] = nullptr;
     out["angles"] = json::array();
     out["alternatives"] = json::array();
   }

@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "narrowgap/error.h"
-#include "narrowgap/interrupt.h"
-#include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/insertion/insertion_planner.h"
 #include "narrowgap/insertion/path_resampling.h"
-#include "narrowgap/run/progress.h"
 #include "narrowgap/insertion/reach.h"
+#include "narrowgap/interrupt.h"
+#include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/run/progress.h"
 #include "narrowgap/run/result_writer.h"
 #include "narrowgap/run/study_setup.h"
 
@@ -21,9 +21,7 @@ namespace narrowgap {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 const char* sideName(Side side) { return side == Side::kRight ? "right" : "left"; }
 
@@ -39,8 +37,9 @@ std::string mmText(double value) {
 std::string outOfReach(Side side, const ReachBall& reach, const Eigen::Vector3d& goal) {
   std::string why = std::string("the goal p_G lies ") + mmText(reach.beyondMm(goal)) + " mm beyond the " +
                     sideName(side) + " hand's reach: it is " + mmText((goal - reach.center_W).norm()) +
-                    " mm from the " + sideName(side) + " shoulder girdle (sternoclavicular joint), the arm stretched reaches " +
-                    mmText(reach.arm_mm) + " mm, bending the spine adds " + mmText(reach.trunk_mm) + " mm";
+                    " mm from the " + sideName(side) +
+                    " shoulder girdle (sternoclavicular joint), the arm stretched reaches " + mmText(reach.arm_mm) +
+                    " mm, bending the spine adds " + mmText(reach.trunk_mm) + " mm";
   if (reach.lean_mm > 0.0) why += " and leaning over the locked foot " + mmText(reach.lean_mm) + " mm";
   return why + " (" + mmText(reach.radius_mm) + " mm in all); move the manikin closer or the goal";
 }
@@ -113,8 +112,8 @@ namespace {
 
 // The sphere path's request for `side`: from the fingertip at q_I to p_G,
 // inside the workspace and the hand's reach.
-PathRequest spherePathRequest(const Study& study, const PreparedStudy& prepared, Side side,
-                              const Eigen::VectorXd& q_I, const ReachBall& reach) {
+PathRequest spherePathRequest(const Study& study, const PreparedStudy& prepared, Side side, const Eigen::VectorXd& q_I,
+                              const ReachBall& reach) {
   PathRequest request;
   request.start_W = fingertip(*prepared.model, side, q_I);
   request.goal_W = study.task.goal_mm;
@@ -146,7 +145,8 @@ HandPlan planHand(const Study& study, PreparedStudy& prepared, const RunSettings
   inputs.q_I = q_I;
   inputs.waypoints = waypoints;
   std::ostream* progress = settings.quiet ? nullptr : settings.progress;
-  ProgressBar bar(progress, settings.progress_terminal, settings.progress_label + sideName(side) + " hand, wrist angles");
+  ProgressBar bar(progress, settings.progress_terminal,
+                  settings.progress_label + sideName(side) + " hand, wrist angles");
   if (progress) inputs.progress = [&bar](int done, int all) { bar.update(done, all); };
   try {
     return planInsertion(inputs);
@@ -217,7 +217,8 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
   StageTimes stage_sum;
   for (Side side : prepared.hands) runHand(study, prepared, settings, side, record, reasons, path_time, stage_sum);
   for (std::size_t h = 0; h < record.hands.size(); ++h) {
-    if (record.chosen < 0 || betterPlan(record.hands[h], record.hands[record.chosen])) record.chosen = static_cast<int>(h);
+    if (record.chosen < 0 || betterPlan(record.hands[h], record.hands[record.chosen]))
+      record.chosen = static_cast<int>(h);
   }
   const bool success = record.chosen >= 0 && record.hands[record.chosen].success();
   record.status = success ? "success" : "no_plan";

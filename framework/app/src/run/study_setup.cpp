@@ -7,8 +7,8 @@
 
 #include "narrowgap/error.h"
 #include "narrowgap/manikin/builder.h"
-#include "narrowgap/manikin/manikin_file.h"
 #include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/manikin/manikin_file.h"
 #include "narrowgap/scene/mesh_io.h"
 
 namespace narrowgap {
@@ -34,8 +34,8 @@ void applyJointOverrides(const Study& study, const ManikinModel& model, Eigen::V
     if (v < link.lower - 1e-9 || v > link.upper + 1e-9) {
       const double k = link.type == JointType::kRevolute ? 1.0 / kDegToRad : 1.0;
       throw InputError(study.where(key), key,
-                    "expected a value in [" + std::to_string(link.lower * k) + ", " + std::to_string(link.upper * k) +
-                        "], got " + std::to_string(value));
+                       "expected a value in [" + std::to_string(link.lower * k) + ", " +
+                           std::to_string(link.upper * k) + "], got " + std::to_string(value));
     }
     q[i] = v;
   }
@@ -52,7 +52,8 @@ Aabb studyWorkspace(const Study& study, const ManikinModel& model, const Eigen::
   updateShapes(model, data);
   Aabb box;
   box.min_mm = box.max_mm = study.task.goal_mm;
-  for (std::size_t s = 0; s < model.body.shapes.size(); ++s) extend(box, shapeBounds(model.body.shapes[s].shape, data.X_WS[s]));
+  for (std::size_t s = 0; s < model.body.shapes.size(); ++s)
+    extend(box, shapeBounds(model.body.shapes[s].shape, data.X_WS[s]));
   if (study.task.start_mm) extend(box, Aabb{*study.task.start_mm, *study.task.start_mm});
   for (const Obstacle& o : study.scene.obstacles) extend(box, shapeBounds(o.shape, o.X_WO));
   box.min_mm.array() -= kWorkspaceMarginMm;
@@ -91,9 +92,9 @@ void checkRollRange(const Study& study, const ManikinModel& model, Side side) {
     if (value < lo - 1e-9 || value > hi + 1e-9) {
       const std::string dotted = std::string("parameters.") + key;
       throw InputError(study.where(dotted), dotted,
-                    "expected a value within the " + std::string(side == Side::kRight ? "right" : "left") +
-                        " hand's wrist rotation limits " + wrist.joint_name + " [" + std::to_string(lo) + ", " +
-                        std::to_string(hi) + "] deg of manikin " + model.name + ", got " + std::to_string(value));
+                       "expected a value within the " + std::string(side == Side::kRight ? "right" : "left") +
+                           " hand's wrist rotation limits " + wrist.joint_name + " [" + std::to_string(lo) + ", " +
+                           std::to_string(hi) + "] deg of manikin " + model.name + ", got " + std::to_string(value));
     }
   }
 }
@@ -106,17 +107,18 @@ void checkTaskGeometry(const Study& study, const PreparedStudy& prepared) {
   int obstacle = -1;
   const double at_goal = world.sphereDistance(study.task.goal_mm, radius, &obstacle);
   if (at_goal <= 0.0) {
-    throw InputError(study.where("task.goal"), "task.goal",
-                  "expected a point where the sphere S (diameter " + std::to_string(study.parameters.sphere_diameter_mm) +
-                      " mm) is free, got a goal inside or touching obstacle '" + obstacleName(*prepared.scene, obstacle) +
-                      "' (sphere clearance " + std::to_string(at_goal) + " mm)");
+    throw InputError(
+        study.where("task.goal"), "task.goal",
+        "expected a point where the sphere S (diameter " + std::to_string(study.parameters.sphere_diameter_mm) +
+            " mm) is free, got a goal inside or touching obstacle '" + obstacleName(*prepared.scene, obstacle) +
+            "' (sphere clearance " + std::to_string(at_goal) + " mm)");
   }
   if (study.task.start_mm) {
     const double at_start = world.sphereDistance(*study.task.start_mm, radius, &obstacle);
     if (at_start <= 0.0) {
       throw InputError(study.where("task.start"), "task.start",
-                    "expected a collision-free start p_I, got one inside or touching obstacle '" +
-                        obstacleName(*prepared.scene, obstacle) + "'");
+                       "expected a collision-free start p_I, got one inside or touching obstacle '" +
+                           obstacleName(*prepared.scene, obstacle) + "'");
     }
   }
   KinematicsData data(*prepared.model);
@@ -126,10 +128,10 @@ void checkTaskGeometry(const Study& study, const PreparedStudy& prepared) {
   const ShapeDistance d = world.minBodyDistance(DistanceQuery{});
   if (d.distance_mm <= 0.0) {
     throw InputError(study.where("manikin.position"), "manikin",
-                  "expected a collision-free initial configuration, got link '" +
-                      prepared.model->body.shapes[d.shape].link_name + "' in obstacle '" +
-                      obstacleName(*prepared.scene, d.obstacle) + "' (depth " + std::to_string(-d.distance_mm) +
-                      " mm)");
+                     "expected a collision-free initial configuration, got link '" +
+                         prepared.model->body.shapes[d.shape].link_name + "' in obstacle '" +
+                         obstacleName(*prepared.scene, d.obstacle) + "' (depth " + std::to_string(-d.distance_mm) +
+                         " mm)");
   }
 }
 
@@ -139,8 +141,7 @@ PreparedStudy prepareStudy(const Study& study, const PluginRegistry& registry) {
   PreparedStudy prepared;
   prepared.model = buildModel(study);
   const ManikinModel& model = *prepared.model;
-  prepared.q_standing =
-      standingConfiguration(model, study.manikin.position_mm, study.manikin.yaw_deg * kDegToRad);
+  prepared.q_standing = standingConfiguration(model, study.manikin.position_mm, study.manikin.yaw_deg * kDegToRad);
   applyJointOverrides(study, model, prepared.q_standing);
 
   auto scene = std::make_shared<SceneGeometry>(study.scene);

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "limits_reader.h"
 #include "narrowgap/scene/rpy.h"
 #include "narrowgap/study/study.h"
-#include "limits_reader.h"
 #include "node_reader.h"
 
 namespace narrowgap {

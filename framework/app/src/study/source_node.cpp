@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-
 #include "narrowgap/error.h"
 #include "narrowgap/study/yaml_input.h"
 

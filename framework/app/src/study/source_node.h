@@ -60,7 +60,6 @@ SourceNode parseYaml(const std::string& text, const std::string& source, bool wi
 // user would recognise it). A missing, unreadable or non-regular file, or one
 // past limits.file_size_bytes, throws InputError naming `source`; callers
 // that can name the key asking for the file check that it exists first.
-SourceNode parseYamlFile(const std::filesystem::path& file, const std::string& source,
-                         const InputLimits& limits = {});
+SourceNode parseYamlFile(const std::filesystem::path& file, const std::string& source, const InputLimits& limits = {});
 
 }  // namespace narrowgap::study_detail

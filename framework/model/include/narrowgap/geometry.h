@@ -31,10 +31,10 @@ struct TriangleMesh {
 // its overall extent along z is length_mm + 2 * radius_mm.
 struct Shape {
   ShapeType type = ShapeType::kSphere;
-  double radius_mm = 0.0;                           // sphere, cylinder, capsule
-  double length_mm = 0.0;                           // cylinder, capsule
+  double radius_mm = 0.0;                             // sphere, cylinder, capsule
+  double length_mm = 0.0;                             // cylinder, capsule
   Eigen::Vector3d size_mm = Eigen::Vector3d::Zero();  // box: full edge lengths
-  std::shared_ptr<const TriangleMesh> mesh;         // mesh only
+  std::shared_ptr<const TriangleMesh> mesh;           // mesh only
 
   static Shape box(const Eigen::Vector3d& size_mm);
   static Shape sphere(double radius_mm);
@@ -78,11 +78,16 @@ inline Shape Shape::triangleMesh(std::shared_ptr<const TriangleMesh> mesh) {
 
 inline const char* shapeTypeName(ShapeType type) {
   switch (type) {
-    case ShapeType::kBox: return "box";
-    case ShapeType::kSphere: return "sphere";
-    case ShapeType::kCylinder: return "cylinder";
-    case ShapeType::kCapsule: return "capsule";
-    case ShapeType::kMesh: return "mesh";
+    case ShapeType::kBox:
+      return "box";
+    case ShapeType::kSphere:
+      return "sphere";
+    case ShapeType::kCylinder:
+      return "cylinder";
+    case ShapeType::kCapsule:
+      return "capsule";
+    case ShapeType::kMesh:
+      return "mesh";
   }
   return "unknown";
 }

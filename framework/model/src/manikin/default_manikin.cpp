@@ -27,8 +27,8 @@
 #include <string>
 
 #include "anthropometry.h"
-#include "narrowgap/manikin/body_setup.h"
 #include "narrowgap/error.h"
+#include "narrowgap/manikin/body_setup.h"
 #include "narrowgap/manikin/builder.h"
 
 namespace narrowgap {

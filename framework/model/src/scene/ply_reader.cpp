@@ -261,9 +261,9 @@ void readList(const ReadContext& c, PlyValues& values, const PlyProperty& prop, 
     const double v = values.next(prop.type, what);
     if (!indices) continue;
     if (!(v >= 0.0) || v >= static_cast<double>(vertex_count) || v != std::floor(v)) {
-      fail(c, values.line(),
-           "expected vertex indices below " + std::to_string(vertex_count) + ", got " + formatNumber(v) + " in " +
-               what);
+      fail(
+          c, values.line(),
+          "expected vertex indices below " + std::to_string(vertex_count) + ", got " + formatNumber(v) + " in " + what);
     }
     polygon.push_back(static_cast<std::uint32_t>(v));
   }

@@ -55,17 +55,18 @@ TEST_F(DiscoveryTest, RefusesAnUnknownKind) {
 }
 
 TEST_F(DiscoveryTest, RefusesADescriptorWithoutTheFactoryOfItsKind) {
-  EXPECT_EQ(reasonFor(fixtureFile("collision_no_factory")), "collision plugin 'no_factory' has no create_collision factory");
+  EXPECT_EQ(reasonFor(fixtureFile("collision_no_factory")),
+            "collision plugin 'no_factory' has no create_collision factory");
 }
 
 TEST_F(DiscoveryTest, RefusesALibraryWithoutTheEntryPoint) {
-  EXPECT_THAT(reasonFor(fixtureFile("collision_plain")), HasSubstr("no entry point " NARROWGAP_PLUGIN_ENTRY_POINT_NAME));
+  EXPECT_THAT(reasonFor(fixtureFile("collision_plain")),
+              HasSubstr("no entry point " NARROWGAP_PLUGIN_ENTRY_POINT_NAME));
 }
 
 TEST_F(DiscoveryTest, RefusesALaterDuplicateAsShadowed) {
   const auto again = std::filesystem::weakly_canonical(test::shadowDir() / "libnarrowgap_collision_dummy.so");
-  EXPECT_EQ(reasonFor(again),
-            "collision plugin 'dummy' is shadowed by " + fixtureFile("collision_dummy").string());
+  EXPECT_EQ(reasonFor(again), "collision plugin 'dummy' is shadowed by " + fixtureFile("collision_dummy").string());
   EXPECT_EQ(registry_.find(PluginKind::kCollision, "dummy")->version, "1.0.0");  // the first one wins
 }
 
@@ -94,9 +95,9 @@ TEST(Discovery, RefusesATextFileNamedLikeAPluginBeforeDlopen) {
 TEST(Discovery, LooksOnlyAtFilesNamedByTheConvention) {
   test::TempDir dir;
   // Real libraries under other names: none may be loaded, or even listed.
-  for (const char* name : {"libnarrowgap_test_dummy.so", "libnarrowgap_framework.so", "libother.so",
-                           "libnarrowgap_ik_.so", "libnarrowgap_ik_dummy.so.1", "narrowgap_ik_dummy.so",
-                           "libnarrowgap_ik_du mmy.so"}) {
+  for (const char* name :
+       {"libnarrowgap_test_dummy.so", "libnarrowgap_framework.so", "libother.so", "libnarrowgap_ik_.so",
+        "libnarrowgap_ik_dummy.so.1", "narrowgap_ik_dummy.so", "libnarrowgap_ik_du mmy.so"}) {
     std::filesystem::copy_file(fixtureFile("ik_dummy"), dir.path() / name);
   }
   std::filesystem::copy_file(fixtureFile("ik_dummy"), dir.path() / "libnarrowgap_ik_dummy.so");

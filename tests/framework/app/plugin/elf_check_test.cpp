@@ -7,9 +7,9 @@
 #include <link.h>
 #include <sys/stat.h>
 
-#include <cstring>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <cstring>
 #include <vector>
 
 #include "elf_check.h"
@@ -99,8 +99,8 @@ TEST_F(ElfCheckTest, RefusesTruncatedCopiesAtEveryKindOfLength) {
   }
   lengths.push_back(last_load_end - 1);
   lengths.push_back(original_.size() / 2);
-  lengths.push_back(eh_.e_shoff);                       // the section header table cut off
-  lengths.push_back(original_.size() - 1);              // one byte short
+  lengths.push_back(eh_.e_shoff);           // the section header table cut off
+  lengths.push_back(original_.size() - 1);  // one byte short
   for (const std::size_t length : lengths) {
     ASSERT_LT(length, original_.size());
     const std::string reason = refuse(truncatedTo(length));
@@ -116,8 +116,8 @@ TEST_F(ElfCheckTest, RefusesTruncatedCopiesAtEveryKindOfLength) {
 TEST_F(ElfCheckTest, NamesWhatWasCutOff) {
   EXPECT_THAT(refuse(truncatedTo(original_.size() - 1)),
               HasSubstr("the section header table (" + std::to_string(eh_.e_shnum) + " entries) ends at byte " +
-                        std::to_string(original_.size()) + " but the file has " +
-                        std::to_string(original_.size() - 1) + " bytes"));
+                        std::to_string(original_.size()) + " but the file has " + std::to_string(original_.size() - 1) +
+                        " bytes"));
   EXPECT_THAT(refuse(truncatedTo(sizeof(ElfW(Ehdr)) - 1)), HasSubstr("shorter than an ELF header"));
 }
 
@@ -143,7 +143,7 @@ TEST_F(ElfCheckTest, RefusesAnotherMachine) {
   eh.e_machine = eh_.e_machine == EM_AARCH64 ? EM_X86_64 : EM_AARCH64;
   put(bytes, 0, eh);
   EXPECT_THAT(refuse(bytes), HasSubstr(eh.e_machine == EM_AARCH64 ? "built for AArch64; this host is"
-                                                                   : "built for x86-64; this host is"));
+                                                                  : "built for x86-64; this host is"));
 }
 
 TEST_F(ElfCheckTest, RefusesAnotherClassAndByteOrder) {

@@ -22,7 +22,8 @@ struct CliRun {
 
 CliRun runWithFaultyCollision(const std::string& fault, const test::TempDir& dir, int threads = 1) {
   const auto log = dir.path() / ("run-" + fault + ".log");
-  const std::string command = "NARROWGAP_PLUGIN_PATH='" + test::faultyDir().string() + "' '" NARROWGAP_TEST_CLI "' run '" +
+  const std::string command = "NARROWGAP_PLUGIN_PATH='" + test::faultyDir().string() +
+                              "' '" NARROWGAP_TEST_CLI "' run '" +
                               NARROWGAP_SOURCE_DIR "/tests/data/studies/minimal.yaml' --quiet --out '" +
                               (dir.path() / ("out-" + fault)).string() +
                               "' --set stack.collision.plugin=faulty --set stack.collision.options.fault=" + fault +

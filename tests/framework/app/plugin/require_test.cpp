@@ -28,9 +28,7 @@ class RequireTest : public ::testing::Test {
   PluginRegistry registry_;
 };
 
-TEST_F(RequireTest, ReturnsAKnownPlugin) {
-  EXPECT_EQ(registry_.require(PluginKind::kIk, "dummy").name, "dummy");
-}
+TEST_F(RequireTest, ReturnsAKnownPlugin) { EXPECT_EQ(registry_.require(PluginKind::kIk, "dummy").name, "dummy"); }
 
 TEST_F(RequireTest, UnknownNameNamesThePlaceTheListAndTheNearestName) {
   const InputError e = requireError(registry_, PluginKind::kCollision, "dumy", {"studies/gap.yaml", 14});

@@ -26,10 +26,17 @@ int components(const std::string& type) {
 
 int componentBytes(int type) {
   switch (type) {
-    case 5120: case 5121: return 1;
-    case 5122: case 5123: return 2;
-    case 5125: case 5126: return 4;
-    default: return 0;
+    case 5120:
+    case 5121:
+      return 1;
+    case 5122:
+    case 5123:
+      return 2;
+    case 5125:
+    case 5126:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -88,7 +95,8 @@ struct Checker {
     if (!a.contains("min") || !a.contains("max")) return fail(where + ": POSITION accessor without min/max");
     const std::vector<float> v = accessorFloats(f, accessor);
     const int width = components(a.value("type", ""));
-    if (a.value("type", "") != "VEC3" || a.value("componentType", 0) != 5126) return fail(where + ": POSITION not float VEC3");
+    if (a.value("type", "") != "VEC3" || a.value("componentType", 0) != 5126)
+      return fail(where + ": POSITION not float VEC3");
     if (a["min"].size() != 3 || a["max"].size() != 3) return fail(where + ": min/max not of 3 components");
     for (int c = 0; c < width; ++c) {
       float lo = INFINITY, hi = -INFINITY;
@@ -142,7 +150,8 @@ struct Checker {
                   break;
                 }
               }
-              if (p.value("mode", 4) == 4 && a.value("count", 0) % 3) fail(name + ": triangle indices not a multiple of 3");
+              if (p.value("mode", 4) == 4 && a.value("count", 0) % 3)
+                fail(name + ": triangle indices not a multiple of 3");
             }
           }
         }
@@ -157,7 +166,8 @@ struct Checker {
     const int n = static_cast<int>(nodes.size());
     std::vector<int> parent(n, -1);
     for (int i = 0; i < n; ++i) {
-      if (nodes[i].contains("children") && nodes[i]["children"].empty()) fail("node " + std::to_string(i) + ": empty children");
+      if (nodes[i].contains("children") && nodes[i]["children"].empty())
+        fail("node " + std::to_string(i) + ": empty children");
       for (const json& c : nodes[i].value("children", json::array())) {
         const int child = c.get<int>();
         if (child < 0 || child >= n) {
@@ -168,7 +178,8 @@ struct Checker {
           parent[child] = i;
         }
       }
-      if (nodes[i].contains("mesh") && nodes[i]["mesh"].get<int>() >= static_cast<int>(f.doc.value("meshes", json::array()).size())) {
+      if (nodes[i].contains("mesh") &&
+          nodes[i]["mesh"].get<int>() >= static_cast<int>(f.doc.value("meshes", json::array()).size())) {
         fail("node " + std::to_string(i) + ": no such mesh");
       }
       if (nodes[i].contains("rotation")) {
@@ -185,7 +196,8 @@ struct Checker {
     for (const json& scene : f.doc.value("scenes", json::array())) {
       for (const json& r : scene.value("nodes", json::array())) {
         const int root = r.get<int>();
-        if (root < 0 || root >= n || parent[root] >= 0) fail("scene root " + std::to_string(root) + " is not a root node");
+        if (root < 0 || root >= n || parent[root] >= 0)
+          fail("scene root " + std::to_string(root) + " is not a root node");
       }
     }
   }
@@ -243,7 +255,9 @@ GlbFile parseGlb(const std::string& bytes, std::vector<std::string>& errors) {
   }
   if (u32(bytes, 0) != 0x46546C67u) errors.push_back("magic is not glTF");
   if (u32(bytes, 4) != 2) errors.push_back("container version is not 2");
-  if (u32(bytes, 8) != bytes.size()) errors.push_back("header length " + std::to_string(u32(bytes, 8)) + " differs from the file size " + std::to_string(bytes.size()));
+  if (u32(bytes, 8) != bytes.size())
+    errors.push_back("header length " + std::to_string(u32(bytes, 8)) + " differs from the file size " +
+                     std::to_string(bytes.size()));
   const std::size_t json_length = u32(bytes, 12);
   if (u32(bytes, 16) != 0x4E4F534Au) errors.push_back("first chunk is not JSON");
   if (json_length % 4) errors.push_back("JSON chunk length not a multiple of 4");

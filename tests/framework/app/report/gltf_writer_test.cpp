@@ -116,8 +116,10 @@ TEST_F(GltfWriter, AnimationReproducesForwardKinematics) {
     const json& n = nodes[node];
     std::vector<double> t = n.value("translation", std::vector<double>{0, 0, 0});
     std::vector<double> r = n.value("rotation", std::vector<double>{0, 0, 0, 1});
-    if (auto it = keys.find({node, "translation"}); it != keys.end()) t.assign(it->second.begin() + 3 * k, it->second.begin() + 3 * k + 3);
-    if (auto it = keys.find({node, "rotation"}); it != keys.end()) r.assign(it->second.begin() + 4 * k, it->second.begin() + 4 * k + 4);
+    if (auto it = keys.find({node, "translation"}); it != keys.end())
+      t.assign(it->second.begin() + 3 * k, it->second.begin() + 3 * k + 3);
+    if (auto it = keys.find({node, "rotation"}); it != keys.end())
+      r.assign(it->second.begin() + 4 * k, it->second.begin() + 4 * k + 4);
     X.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
     X.linear() = Eigen::Quaterniond(r[3], r[0], r[1], r[2]).normalized().toRotationMatrix();
     return X;
@@ -209,7 +211,8 @@ TEST(Tessellation, RoundShapesHaveOutwardUnitNormals) {
                             c = m.positions_mm[m.indices[t + 2]];
       const Eigen::Vector3f n = (b - a).cross(c - a);
       ASSERT_GT(n.norm(), 0.0f) << shapeTypeName(shape.type) << " has a degenerate triangle";
-      EXPECT_GT(n.dot((a + b + c) / 3.0f), 0.0f) << shapeTypeName(shape.type) << " triangle " << t / 3 << " faces inward";
+      EXPECT_GT(n.dot((a + b + c) / 3.0f), 0.0f)
+          << shapeTypeName(shape.type) << " triangle " << t / 3 << " faces inward";
     }
   }
 }

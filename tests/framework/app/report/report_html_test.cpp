@@ -10,9 +10,9 @@
 
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
-#include "narrowgap/run/progress.h"
 #include "narrowgap/report/html_report.h"
 #include "narrowgap/report/viewer_data.h"
+#include "narrowgap/run/progress.h"
 
 namespace narrowgap {
 namespace {
@@ -91,8 +91,8 @@ TEST(ViewerData, PosesAreForwardKinematics) {
   for (std::size_t s = 0; s < model->body.shapes.size(); ++s) {
     const Eigen::Vector3d p(pose[7 * s].get<double>(), pose[7 * s + 1].get<double>(), pose[7 * s + 2].get<double>());
     EXPECT_LT((p - data.X_WS[s].translation()).norm(), 0.02) << "shape " << s;
-    const Eigen::Quaterniond r(pose[7 * s + 6].get<double>(), pose[7 * s + 3].get<double>(), pose[7 * s + 4].get<double>(),
-                               pose[7 * s + 5].get<double>());
+    const Eigen::Quaterniond r(pose[7 * s + 6].get<double>(), pose[7 * s + 3].get<double>(),
+                               pose[7 * s + 4].get<double>(), pose[7 * s + 5].get<double>());
     EXPECT_LT((r.toRotationMatrix() - data.X_WS[s].linear()).norm(), 1e-4) << "shape " << s;
   }
   EXPECT_EQ(v["gap"]["size"], json::array({10.0, 20.0, 30.0}));

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "glb_validator.h"
-#include "narrowgap/run/study_runner.h"
 #include "narrowgap/report/html_report.h"
 #include "narrowgap/report/viewer_data.h"
+#include "narrowgap/run/study_runner.h"
 
 namespace narrowgap {
 namespace {
@@ -124,7 +124,8 @@ TEST(ReportOutput, NoPlanStillHasReportAndGlb) {
   const std::string glb = readFile(run.dir / "result.glb");
   for (const auto& e : test::validateGlb(glb)) ADD_FAILURE() << e;
   for (const auto& entry : fs::directory_iterator(run.dir.parent_path())) {
-    EXPECT_EQ(entry.path().filename().string().find(".narrow_slot.partial"), std::string::npos) << "scratch folder left";
+    EXPECT_EQ(entry.path().filename().string().find(".narrow_slot.partial"), std::string::npos)
+        << "scratch folder left";
   }
 }
 

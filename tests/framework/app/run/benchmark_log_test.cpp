@@ -19,8 +19,8 @@ using ::testing::ElementsAre;
 struct ParsedPlanner {
   std::string name;
   std::vector<std::string> common;
-  std::vector<std::string> properties;            // "time REAL", ...
-  std::vector<std::vector<std::string>> runs;     // one value per property; "" when missing
+  std::vector<std::string> properties;         // "time REAL", ...
+  std::vector<std::vector<std::string>> runs;  // one value per property; "" when missing
 };
 
 struct ParsedLog {
@@ -100,7 +100,8 @@ ParsedLog parse(const std::string& text) {
   for (long p = r.count(" planners"); p > 0; --p) {
     ParsedPlanner planner;
     planner.name = r.line();
-    EXPECT_TRUE(std::regex_match(planner.name, std::regex("\\S+"))) << "planner name with white space: " << planner.name;
+    EXPECT_TRUE(std::regex_match(planner.name, std::regex("\\S+")))
+        << "planner name with white space: " << planner.name;
     for (long i = r.count(" common properties"); i > 0; --i) {
       planner.common.push_back(r.line());
       EXPECT_TRUE(std::regex_match(planner.common.back(), std::regex(".+ = .*"))) << planner.common.back();
@@ -134,7 +135,8 @@ ParsedLog parse(const std::string& text) {
 
 std::map<std::string, std::string> byProperty(const ParsedPlanner& p, std::size_t run) {
   std::map<std::string, std::string> out;
-  for (std::size_t i = 0; i < p.properties.size() && i < p.runs.at(run).size(); ++i) out[p.properties[i]] = p.runs[run][i];
+  for (std::size_t i = 0; i < p.properties.size() && i < p.runs.at(run).size(); ++i)
+    out[p.properties[i]] = p.runs[run][i];
   return out;
 }
 
@@ -149,7 +151,14 @@ TEST(OmplBenchmarkLog, FollowsOmplsGrammarWithEachStackAsAPlanner) {
   experiment.setup = "study engine_bay_pipes\n|>>>\nstacks fcl/ceres/ompl fcl/gradient/ompl";
   std::vector<StackRun> runs = {
       {"fcl/ceres/ompl", 7, "success", "", 1.5, 12.5, 1.25, 0.5, "fcl-ceres-ompl/seed7"},
-      {"fcl/gradient/ompl", 7, "no_plan", "no visible waypoint; at any angle\nsee the table", 0.75, {}, {}, {},
+      {"fcl/gradient/ompl",
+       7,
+       "no_plan",
+       "no visible waypoint; at any angle\nsee the table",
+       0.75,
+       {},
+       {},
+       {},
        "fcl-gradient-ompl/seed7"},
       {"fcl/ceres/ompl", 8, "error", "plugin failed", 0.125, {}, {}, {}, "fcl-ceres-ompl/seed8"},
       {"fcl/gradient/ompl", 8, "success", "", 0.5, 20.0, 2.0, 1.0, "fcl-gradient-ompl/seed8"},
@@ -172,8 +181,8 @@ TEST(OmplBenchmarkLog, FollowsOmplsGrammarWithEachStackAsAPlanner) {
 
   const ParsedPlanner& ceres = log.planners[0];
   EXPECT_EQ(ceres.name, "fcl/ceres/ompl");
-  EXPECT_THAT(ceres.common, ElementsAre("collision plugin STRING = fcl", "ik plugin STRING = ceres",
-                                        "planner plugin STRING = ompl"));
+  EXPECT_THAT(ceres.common,
+              ElementsAre("collision plugin STRING = fcl", "ik plugin STRING = ceres", "planner plugin STRING = ompl"));
   EXPECT_THAT(ceres.properties, ElementsAre("time REAL", "solved BOOLEAN", "status ENUM", "seed INTEGER",
                                             "insertion depth REAL", "goal clearance REAL", "min clearance REAL"));
   ASSERT_EQ(ceres.runs.size(), 2u);

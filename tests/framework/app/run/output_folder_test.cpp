@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
@@ -11,7 +12,6 @@
 #include <sstream>
 #include <streambuf>
 #include <thread>
-#include <unistd.h>
 
 #include "narrowgap/interrupt.h"
 #include "narrowgap/run/output_folder.h"
@@ -213,7 +213,9 @@ TEST(InterruptDeathTest, TheWatchdogEndsAStepThatDoesNotStop) {
 TEST(InterruptDeathTest, TheWatchdogWaitsForAResultBeingWritten) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   // The child runs this test again from its start: it names the file by its parent's pid.
-  const auto fileOf = [](long pid) { return fs::temp_directory_path() / ("narrowgap-watchdog-" + std::to_string(pid)); };
+  const auto fileOf = [](long pid) {
+    return fs::temp_directory_path() / ("narrowgap-watchdog-" + std::to_string(pid));
+  };
   const fs::path file = fileOf(getpid());
   fs::remove(file);
   EXPECT_EXIT(

@@ -12,9 +12,9 @@
 #include <sstream>
 
 #include "narrowgap/error.h"
+#include "narrowgap/insertion/insertion_planner.h"
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
-#include "narrowgap/insertion/insertion_planner.h"
 #include "narrowgap/run/study_runner.h"
 #include "narrowgap/run/study_setup.h"
 #include "narrowgap/study/study.h"
@@ -99,7 +99,9 @@ const double kSelfContactMm = InsertionOptions{}.self_contact_mm;
 // one is on the planned arm, as the planner counts self-contact
 // (pose_evaluator.h): the other limbs are not planned.
 double selfDistance(const ManikinModel& model, CollisionWorld& world, const Eigen::VectorXd& q, Side side) {
-  const auto arm = [&](int shape) { return model.isAncestor(model.hand(side).shoulder_root, model.body.shapes[shape].link); };
+  const auto arm = [&](int shape) {
+    return model.isAncestor(model.hand(side).shoulder_root, model.body.shapes[shape].link);
+  };
   KinematicsData data(model);
   forwardKinematics(model, data, q);
   updateShapes(model, data);
@@ -158,10 +160,10 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
   ASSERT_TRUE(study.task.gap.has_value());
   const GapRegion& gap = *study.task.gap;
   const Eigen::Vector3d r = gap.rpy_deg * std::numbers::pi / 180.0;
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   const Eigen::Vector3d local = R.transpose() * (tip - gap.center_mm);
   for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(local[a]), 0.5 * gap.size_mm[a]) << "axis " << a;
   // The csv's fingertip columns agree with forward kinematics.
@@ -176,7 +178,9 @@ struct StudyOnStack {
   std::string study, collision, ik;
 };
 
-void PrintTo(const StudyOnStack& p, std::ostream* os) { *os << p.study << " on " << p.collision << "/" << p.ik << "/ompl"; }
+void PrintTo(const StudyOnStack& p, std::ostream* os) {
+  *os << p.study << " on " << p.collision << "/" << p.ik << "/ompl";
+}
 
 std::vector<StudyOnStack> everyStudyOnEveryStack() {
   std::vector<StudyOnStack> out;
@@ -226,7 +230,8 @@ TEST(StudyRun, SameSeedSameResultWhateverTheThreadCount) {
 }
 
 TEST(StudyRun, SlotNarrowerThanAFingerHasNoPlan) {
-  const StudyOutput run = runStudyFile(kSource / "tests" / "data" / "planner" / "narrow_slot.yaml", kReduced, "narrow_slot");
+  const StudyOutput run =
+      runStudyFile(kSource / "tests" / "data" / "planner" / "narrow_slot.yaml", kReduced, "narrow_slot");
   EXPECT_EQ(run.outcome.status, RunStatus::kNoPlan);
   EXPECT_EQ(run.result["status"], "no_plan");
   EXPECT_FALSE(run.result["success"].get<bool>());
@@ -261,7 +266,8 @@ TEST(StudyRun, GoalBeyondTheHandsReachHasNoPlanSayingByHowMuch) {
 }
 
 TEST(StudyRun, RollRangeBeyondTheWristRotationLimitsIsBadInput) {
-  const Study study = loadStudy(kSource / "configs" / "studies" / "engine_bay_pipes.yaml", {"parameters.theta_min=-120"});
+  const Study study =
+      loadStudy(kSource / "configs" / "studies" / "engine_bay_pipes.yaml", {"parameters.theta_min=-120"});
   try {
     validateStudy(study, registry());
     FAIL() << "expected InputError";

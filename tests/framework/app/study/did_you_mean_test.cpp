@@ -17,9 +17,7 @@ TEST(EditDistance, CountsInsertionsDeletionsAndSubstitutions) {
   EXPECT_EQ(editDistance("FCL", "fcl"), 3);  // case counts here; closestMatch forgives it
 }
 
-TEST(EditDistance, IsSymmetric) {
-  EXPECT_EQ(editDistance("gradient", "ceres"), editDistance("ceres", "gradient"));
-}
+TEST(EditDistance, IsSymmetric) { EXPECT_EQ(editDistance("gradient", "ceres"), editDistance("ceres", "gradient")); }
 
 TEST(ClosestMatch, PicksTheClosestWithinTheBudget) {
   const std::vector<std::string> names = {"fcl", "ode"};
@@ -35,8 +33,8 @@ TEST(ClosestMatch, ACaseOnlyDifferenceIsOneEditWhateverTheLength) {
 }
 
 TEST(ClosestMatch, AllowsAThirdOfTheWordAndAtLeastTwoEdits) {
-  EXPECT_EQ(closestMatch("thta_stp", {"theta_step"}), "theta_step");    // 2 edits, 8 letters
-  EXPECT_EQ(closestMatch("tht_s", {"theta_step"}), "");                 // 5 edits
+  EXPECT_EQ(closestMatch("thta_stp", {"theta_step"}), "theta_step");  // 2 edits, 8 letters
+  EXPECT_EQ(closestMatch("tht_s", {"theta_step"}), "");               // 5 edits
   EXPECT_EQ(closestMatch("sigmaa", {"sigma", "seed"}), "sigma");
 }
 

@@ -34,8 +34,8 @@ class Builder {
     m_.links.push_back(l);
     return static_cast<int>(m_.links.size()) - 1;
   }
-  int rev(const std::string& name, int parent, const Eigen::Vector3d& axis, const Eigen::Vector3d& offset,
-          double lower, double upper, double neutral = 0.0, double weight = 1.0, double mass = 0.0,
+  int rev(const std::string& name, int parent, const Eigen::Vector3d& axis, const Eigen::Vector3d& offset, double lower,
+          double upper, double neutral = 0.0, double weight = 1.0, double mass = 0.0,
           const Eigen::Vector3d& com = Eigen::Vector3d::Zero()) {
     return joint(name, parent, JointType::kRevolute, axis, offset, lower, upper, neutral, weight, mass, com);
   }
@@ -78,8 +78,8 @@ Arm addArm(Builder& b, int thorax, double side) {
   a.clavicle = b.rev(s + "Clavicle", thorax, X, {0, side * 30, 200}, -0.3, 0.3, 0.0, 3.0, 1.0, {0, side * 70, 0});
   const int c2 = b.rev(s + "ClavicleElevation", a.clavicle, Y, {0, 0, 0}, -0.3, 0.3, 0.0, 3.0);
   const int sh1 = b.rev(s + "ShoulderFlexion", c2, Y, {0, side * 150, 0}, -1.0, 3.0, 0.0, 1.0);
-  const int sh2 = b.rev(s + "ShoulderAbduction", sh1, X, {0, 0, 0}, side < 0 ? -2.5 : -0.3, side < 0 ? 0.3 : 2.5,
-                        side * 0.1, 1.0);
+  const int sh2 =
+      b.rev(s + "ShoulderAbduction", sh1, X, {0, 0, 0}, side < 0 ? -2.5 : -0.3, side < 0 ? 0.3 : 2.5, side * 0.1, 1.0);
   const int upper = b.rev(s + "UpperArm", sh2, Z, {0, 0, 0}, -1.2, 1.2, 0.0, 1.0, 2.0, {0, 0, -140});
   const int fore = b.rev(s + "Forearm", upper, Y, {0, 0, -280}, -2.6, 0.0, -0.3, 1.0, 1.5, {0, 0, -130});
   a.wrist_rotation = b.rev(s + "WristRotation", fore, Z, {0, 0, -120}, -kPi / 2, kPi / 2, 0.0, 0.5);

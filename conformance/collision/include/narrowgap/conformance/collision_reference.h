@@ -40,7 +40,8 @@ bool insideConvexMesh(const Eigen::Vector3d& p_W, const TriangleMesh& mesh, cons
 double segmentBoxDistance(const Eigen::Vector3d& s0_W, const Eigen::Vector3d& s1_W, const Eigen::Vector3d& size_mm,
                           const Eigen::Isometry3d& X_WB);
 // Distance from a point to a box surface, unsigned.
-double pointBoxSurfaceDistance(const Eigen::Vector3d& p_W, const Eigen::Vector3d& size_mm, const Eigen::Isometry3d& X_WB);
+double pointBoxSurfaceDistance(const Eigen::Vector3d& p_W, const Eigen::Vector3d& size_mm,
+                               const Eigen::Isometry3d& X_WB);
 
 // A body's shape in world coordinates, for references: the axis ends of a
 // capsule (the centre twice for a sphere) and the radius.

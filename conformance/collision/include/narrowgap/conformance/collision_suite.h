@@ -35,7 +35,9 @@ struct CollisionBackend {
   // |reported - exact| allowed for penetration depths; negative: tolerance_mm.
   double penetration_tolerance_mm = -1.0;
 
-  double penetrationTolerance() const { return penetration_tolerance_mm < 0.0 ? tolerance_mm : penetration_tolerance_mm; }
+  double penetrationTolerance() const {
+    return penetration_tolerance_mm < 0.0 ? tolerance_mm : penetration_tolerance_mm;
+  }
 };
 
 inline std::ostream& operator<<(std::ostream& os, const CollisionBackend& backend) { return os << backend.name; }
@@ -60,10 +62,10 @@ int linkCollisionConformance();
 
 }  // namespace narrowgap::conformance
 
-#define INSTANTIATE_COLLISION_CONFORMANCE(PREFIX, ...)                                                  \
-  [[maybe_unused]] static const int narrowgap_collision_conformance_link_##PREFIX =                     \
-      ::narrowgap::conformance::linkCollisionConformance();                                            \
-  namespace narrowgap::conformance {                                                                   \
-  INSTANTIATE_TEST_SUITE_P(PREFIX, CollisionConformance, ::testing::Values(__VA_ARGS__));               \
-  }                                                                                                    \
+#define INSTANTIATE_COLLISION_CONFORMANCE(PREFIX, ...)                                    \
+  [[maybe_unused]] static const int narrowgap_collision_conformance_link_##PREFIX =       \
+      ::narrowgap::conformance::linkCollisionConformance();                               \
+  namespace narrowgap::conformance {                                                      \
+  INSTANTIATE_TEST_SUITE_P(PREFIX, CollisionConformance, ::testing::Values(__VA_ARGS__)); \
+  }                                                                                       \
   static_assert(true, "")

@@ -21,8 +21,7 @@ std::vector<int> stanceFreeJoints(const ManikinModel& model, Side side);
 // `base` with every joint of `free` drawn uniformly within its limits, and
 // prismatic joints within base +- prismatic_range_mm as well.
 Eigen::VectorXd randomConfiguration(const ManikinModel& model, const Eigen::VectorXd& base,
-                                    const std::vector<int>& free, std::mt19937& rng,
-                                    double prismatic_range_mm = 300.0);
+                                    const std::vector<int>& free, std::mt19937& rng, double prismatic_range_mm = 300.0);
 
 // `q` with the free joints moved by uniform noise of +- revolute_rad (rad) and
 // +- prismatic_mm (mm), clamped into the limits.

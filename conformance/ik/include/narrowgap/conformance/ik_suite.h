@@ -16,8 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <functional>
-#include <ostream>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -32,19 +32,19 @@ using IkSolverFactory = std::function<std::unique_ptr<IkSolver>(const IkSetup&, 
 
 // What a backend promises; the defaults are the interface's own tolerances.
 struct IkTolerances {
-  double position_mm = 0.1;                                        // a met position target
+  double position_mm = 0.1;                                       // a met position target
   double orientation_rad = 0.1 * 3.14159265358979323846 / 180.0;  // a met orientation target
-  double min_success_fraction = 0.99;  // of random reachable targets from a nearby warm start
-  int max_trace_iterations = 8;        // any step of a warm-started 1 mm trace
+  double min_success_fraction = 0.99;        // of random reachable targets from a nearby warm start
+  int max_trace_iterations = 8;              // any step of a warm-started 1 mm trace
   double max_trace_median_iterations = 3.0;  // the median step of such a trace
-  int problem_max_iterations = 100;    // IkProblem::max_iterations used by the cases
+  int problem_max_iterations = 100;          // IkProblem::max_iterations used by the cases
 };
 
 struct IkBackend {
-  std::string name;         // letters, digits and '_' only (used in test names)
+  std::string name;  // letters, digits and '_' only (used in test names)
   IkSolverFactory factory;
   IkTolerances tolerances;
-  PluginOptions options;    // handed to the factory
+  PluginOptions options;  // handed to the factory
 };
 
 // A reference manikin with its home posture (standing, arms by the sides).
@@ -85,12 +85,12 @@ int ikConformanceAnchor();
 
 }  // namespace narrowgap::conformance
 
-#define INSTANTIATE_IK_CONFORMANCE(NAME, ...)                                                              \
-  namespace narrowgap::conformance {                                                                       \
-  [[maybe_unused]] static const int kIkConformanceAnchor##NAME = ikConformanceAnchor();                    \
-  INSTANTIATE_TEST_SUITE_P(NAME, IkConformance,                                                            \
-                           ::testing::Combine(::testing::Values(__VA_ARGS__),                              \
-                                              ::testing::ValuesIn(ikConformanceFixtures())),               \
-                           ikConformanceName);                                                             \
-  }                                                                                                        \
+#define INSTANTIATE_IK_CONFORMANCE(NAME, ...)                                                \
+  namespace narrowgap::conformance {                                                         \
+  [[maybe_unused]] static const int kIkConformanceAnchor##NAME = ikConformanceAnchor();      \
+  INSTANTIATE_TEST_SUITE_P(NAME, IkConformance,                                              \
+                           ::testing::Combine(::testing::Values(__VA_ARGS__),                \
+                                              ::testing::ValuesIn(ikConformanceFixtures())), \
+                           ikConformanceName);                                               \
+  }                                                                                          \
   static_assert(true, "")

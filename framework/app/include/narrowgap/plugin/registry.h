@@ -86,8 +86,7 @@ class PluginRegistry {
   // instance, throws PluginError naming the plugin and its file.
   std::unique_ptr<CollisionWorld> createCollision(const std::string& name, const CollisionSetup& setup,
                                                   const PluginOptions& options) const;
-  std::unique_ptr<IkSolver> createIk(const std::string& name, const IkSetup& setup,
-                                     const PluginOptions& options) const;
+  std::unique_ptr<IkSolver> createIk(const std::string& name, const IkSetup& setup, const PluginOptions& options) const;
   std::unique_ptr<PathPlanner> createPlanner(const std::string& name, const PlannerSetup& setup,
                                              const PluginOptions& options) const;
 

@@ -21,13 +21,13 @@ struct ViewerMotion {
 };
 
 struct ViewerContent {
-  const ManikinModel* model = nullptr;  // required
+  const ManikinModel* model = nullptr;   // required
   const SceneGeometry* scene = nullptr;  // required
   // For each shape's clearance; null leaves them out. Its body is moved.
   CollisionWorld* world = nullptr;
-  Side side = Side::kRight;               // whose fingertip is traced
-  std::vector<ViewerMotion> motions;      // the reported motion first; at least one
-  std::vector<Eigen::Vector3d> path_W;    // the discretised sphere path p_1..p_N, mm
+  Side side = Side::kRight;             // whose fingertip is traced
+  std::vector<ViewerMotion> motions;    // the reported motion first; at least one
+  std::vector<Eigen::Vector3d> path_W;  // the discretised sphere path p_1..p_N, mm
   std::optional<GapRegion> gap;
 };
 

@@ -49,14 +49,14 @@ const std::vector<std::string>& outputFileNames(OutputKind kind);
 
 // What is in an output folder, as narrowgap sees it.
 struct OutputFolder {
-  std::filesystem::path given;              // as the user named it
-  std::filesystem::path target;             // absolute, symbolic links resolved
+  std::filesystem::path given;   // as the user named it
+  std::filesystem::path target;  // absolute, symbolic links resolved
   bool exists = false;
-  bool ours = false;                        // new, empty, marked for this kind, or an older unmarked result
-  std::vector<std::string> own;             // entries narrowgap wrote there (marker, files, run folders, scratch)
-  std::vector<std::string> foreign;         // entries it did not write
-  std::vector<std::string> previous_runs;   // compare: the run folders its marker lists ("stack/seedN")
-  bool holds_working_directory = false;     // the target is the working directory or one of its parents
+  bool ours = false;                       // new, empty, marked for this kind, or an older unmarked result
+  std::vector<std::string> own;            // entries narrowgap wrote there (marker, files, run folders, scratch)
+  std::vector<std::string> foreign;        // entries it did not write
+  std::vector<std::string> previous_runs;  // compare: the run folders its marker lists ("stack/seedN")
+  bool holds_working_directory = false;    // the target is the working directory or one of its parents
 };
 
 // Looks at `dir` and changes nothing. Throws OutputError when `dir` exists but

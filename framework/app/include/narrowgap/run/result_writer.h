@@ -13,9 +13,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "narrowgap/path_planner.h"
 #include "narrowgap/insertion/insertion_planner.h"
 #include "narrowgap/insertion/reach.h"
+#include "narrowgap/path_planner.h"
 #include "narrowgap/run/study_setup.h"
 
 namespace narrowgap {

@@ -21,20 +21,20 @@
 namespace narrowgap {
 
 struct ManikinSpec {
-  std::string model = "default";       // "default" or a manikin file (resolved path in model_file)
-  std::filesystem::path model_file;    // empty for the built-in model
-  std::optional<double> stature_mm;    // scales the built-in model; default 1755
+  std::string model = "default";                          // "default" or a manikin file (resolved path in model_file)
+  std::filesystem::path model_file;                       // empty for the built-in model
+  std::optional<double> stature_mm;                       // scales the built-in model; default 1755
   Eigen::Vector2d position_mm = Eigen::Vector2d::Zero();  // midway between the ankles, on the floor
-  double yaw_deg = 0.0;                // 0 faces +x, left hand side is +y
+  double yaw_deg = 0.0;                                   // 0 faces +x, left hand side is +y
   std::string posture = "standing";
   std::map<std::string, double> joints_deg;  // overrides: joint name -> degrees (mm for root translations)
-  std::string foot_lock = "right";     // right | left | both | none
+  std::string foot_lock = "right";           // right | left | both | none
 };
 
 struct TaskSpec {
-  std::string hand = "right";                  // right | left | auto
+  std::string hand = "right";                         // right | left | auto
   Eigen::Vector3d goal_mm = Eigen::Vector3d::Zero();  // p_G
-  std::optional<Eigen::Vector3d> start_mm;     // p_I; default: fingertip at the initial configuration
+  std::optional<Eigen::Vector3d> start_mm;            // p_I; default: fingertip at the initial configuration
   std::optional<GapRegion> gap;
 };
 
@@ -60,16 +60,16 @@ struct MeshSource {
 struct Study {
   std::string name;
   std::string description;
-  std::filesystem::path file;         // the study file as given
-  SceneGeometry scene;                // obstacles placed in the world (workspace filled by the planner)
-  std::filesystem::path scene_file;   // when the scene was included from a file
+  std::filesystem::path file;                      // the study file as given
+  SceneGeometry scene;                             // obstacles placed in the world (workspace filled by the planner)
+  std::filesystem::path scene_file;                // when the scene was included from a file
   std::map<std::string, MeshSource> mesh_sources;  // mesh obstacles: obstacle name -> file and scale
   ManikinSpec manikin;
   TaskSpec task;
   StackSpec stack;
   StudyParameters parameters;
   std::optional<std::filesystem::path> output_dir;  // as written: relative to the current directory
-  InputLimits limits;  // the study's `limits:` and --set limits.*, over the defaults
+  InputLimits limits;                               // the study's `limits:` and --set limits.*, over the defaults
 
   // Where a key was written, by its dotted path ("task.goal",
   // "scene.obstacles.2", list items by 0-based index), or "--set KEY" for a

@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
-#include "narrowgap/scene/rpy.h"
 #include "narrowgap/insertion/parameters.h"
+#include "narrowgap/scene/rpy.h"
 
 namespace narrowgap {
 

@@ -39,8 +39,8 @@ namespace narrowgap {
 // The planner's fixed choices, each documented, with the study's parameters
 // beside them in InsertionInputs. Lengths mm, angles degrees.
 struct InsertionOptions {
-  int sweep_steps = 10;             // steps mapping a finger's line onto its shifted line (Fig. 6, line 12)
-  double dense_step_mm = 1.0;       // no body shape moves more than this between checked states
+  int sweep_steps = 10;        // steps mapping a finger's line onto its shifted line (Fig. 6, line 12)
+  double dense_step_mm = 1.0;  // no body shape moves more than this between checked states
   // The drag toward p_N (section 4.2, last paragraph).
   double drag_step_mm = 4.0;
   double drag_min_step_mm = 0.5;
@@ -82,29 +82,29 @@ struct InsertionOptions {
 
 // Which step stopped a roll angle short of an insertion to score.
 enum class AngleStop {
-  kNone,          // an insertion was scored
-  kUnseen,        // no waypoint of the sphere path sees p_G
-  kHandTouches,   // the aligned hand touches at every waypoint that sees p_G
-  kApproach,      // the approach to the opening touched, from every p_T tried
-  kIk,            // IK could not follow the sphere path or turn the hand
-  kFingerLines,   // the fingers' own lines from p_T to p_G hit an obstacle
-  kNoSample,      // no shifted sample passed the line and hand tests
+  kNone,         // an insertion was scored
+  kUnseen,       // no waypoint of the sphere path sees p_G
+  kHandTouches,  // the aligned hand touches at every waypoint that sees p_G
+  kApproach,     // the approach to the opening touched, from every p_T tried
+  kIk,           // IK could not follow the sphere path or turn the hand
+  kFingerLines,  // the fingers' own lines from p_T to p_G hit an obstacle
+  kNoSample,     // no shifted sample passed the line and hand tests
 };
 
 // What happened at one roll angle (the `angles` table of result.json).
 struct AngleReport {
   double theta_deg = 0.0;
-  bool visible = false;       // some waypoint p_T sees p_N
-  int p_T_index = -1;         // index of p_T among the waypoints
-  int valid_samples = 0;      // samples that passed the line and hand tests (<= n1)
-  int attempts = 0;           // samples drawn (<= n1 * n2)
-  int blocked_p_T = 0;        // 1 when the fingers' own lines p_T + v -> p_N + v hit an obstacle
-  int line_valid = 0;         // samples that passed the fingers' line test
-  int hand_rejected = 0;      // of those, samples the whole hand's swept test refused
-  int ik_failures = 0;        // IK solves at this angle that did not reach their targets
+  bool visible = false;                // some waypoint p_T sees p_N
+  int p_T_index = -1;                  // index of p_T among the waypoints
+  int valid_samples = 0;               // samples that passed the line and hand tests (<= n1)
+  int attempts = 0;                    // samples drawn (<= n1 * n2)
+  int blocked_p_T = 0;                 // 1 when the fingers' own lines p_T + v -> p_N + v hit an obstacle
+  int line_valid = 0;                  // samples that passed the fingers' line test
+  int hand_rejected = 0;               // of those, samples the whole hand's swept test refused
+  int ik_failures = 0;                 // IK solves at this angle that did not reach their targets
   std::optional<double> neg_dist_sum;  // of the best sample at this angle, mm
-  std::string note;           // why nothing was evaluated, if so
-  AngleStop stop = AngleStop::kNone;  // which step that was
+  std::string note;                    // why nothing was evaluated, if so
+  AngleStop stop = AngleStop::kNone;   // which step that was
   // Where the hand met the opening: the obstacle the aligned hand touched
   // first in the swept test, and how far the fingertip had gone past p_T, mm.
   std::string blocking_obstacle;
@@ -119,10 +119,10 @@ struct Motion {
   Eigen::Vector3d p_T = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_TS = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_NS = Eigen::Vector3d::Zero();
-  double neg_dist_sum = 0.0;      // of the untrimmed insertion, mm
-  bool collision_free = false;    // at every configuration and between consecutive ones
+  double neg_dist_sum = 0.0;         // of the untrimmed insertion, mm
+  bool collision_free = false;       // at every configuration and between consecutive ones
   bool self_collision_free = false;  // no self pair touches, at every configuration and between
-  bool inside_gap = false;        // final fingertip in task.gap (or 20 mm past p_T when no gap)
+  bool inside_gap = false;           // final fingertip in task.gap (or 20 mm past p_T when no gap)
   double insertion_depth_mm = 0.0;
   double min_signed_distance_mm = 0.0;
   double min_self_distance_mm = 0.0;
@@ -132,7 +132,7 @@ struct Motion {
   std::string first_contact_shape;
   double first_contact_depth_mm = std::numeric_limits<double>::quiet_NaN();
   Eigen::Vector3d first_contact_point_W = Eigen::Vector3d::Zero();  // on the obstacle
-  bool first_contact_self = false;  // the first contact was with the body itself
+  bool first_contact_self = false;                                  // the first contact was with the body itself
   bool success() const { return collision_free && self_collision_free && inside_gap; }
 };
 
@@ -149,7 +149,7 @@ struct Counters {
   long ik_failures = 0;       // solves that did not reach their targets (never used as reached)
   long distance_queries = 0;  // whole-manikin signed distances
   long segment_tests = 0;
-  long hand_sweeps = 0;       // whole-hand swept tests of samples
+  long hand_sweeps = 0;  // whole-hand swept tests of samples
 };
 
 struct HandPlan {
@@ -163,16 +163,16 @@ struct HandPlan {
 };
 
 struct InsertionInputs {
-  StudyParameters parameters;              // the paper's parameters (the study's `parameters:`)
-  std::optional<GapRegion> gap;            // task.gap: where the fingertip must end
-  std::string foot_lock = "right";         // manikin.foot_lock: right | left | both | none
-  double yaw_deg = 0.0;                    // manikin.yaw_deg: the way the body faces
+  StudyParameters parameters;       // the paper's parameters (the study's `parameters:`)
+  std::optional<GapRegion> gap;     // task.gap: where the fingertip must end
+  std::string foot_lock = "right";  // manikin.foot_lock: right | left | both | none
+  double yaw_deg = 0.0;             // manikin.yaw_deg: the way the body faces
   std::shared_ptr<const ManikinModel> model;
   std::shared_ptr<const SceneGeometry> scene;
-  const Backends* backends = nullptr;      // the calling thread's; every worker clones them
+  const Backends* backends = nullptr;  // the calling thread's; every worker clones them
   Side side = Side::kRight;
-  Eigen::VectorXd q_I;                      // fingertip at p_1
-  std::vector<Eigen::Vector3d> waypoints;   // p_1..p_N
+  Eigen::VectorXd q_I;                     // fingertip at p_1
+  std::vector<Eigen::Vector3d> waypoints;  // p_1..p_N
   // Called after each angle with (angles done, angles in all); from worker threads, serialised.
   std::function<void(int, int)> progress;
   // Polled from every thread between angles and between sampling attempts;

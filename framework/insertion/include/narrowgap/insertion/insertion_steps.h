@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "narrowgap/ik_solver.h"
-#include "narrowgap/manikin/model.h"
 #include "narrowgap/insertion/pose_evaluator.h"
+#include "narrowgap/manikin/model.h"
 
 namespace narrowgap {
 
@@ -97,11 +97,11 @@ ShapeDistance rigidHandDistance(PoseEvaluator& eval, const RigidHand& hand, cons
 // a hand that penetrates there at once (travel_mm is then that place's).
 struct HandSweep {
   bool passed = false;
-  double travel_mm = 0.0;  // how far it went before touching (or arriving)
-  int obstacle = -1;       // what it touched
-  int part = -1;           // which of hand.shapes touched
+  double travel_mm = 0.0;                           // how far it went before touching (or arriving)
+  int obstacle = -1;                                // what it touched
+  int part = -1;                                    // which of hand.shapes touched
   Eigen::Vector3d tip_W = Eigen::Vector3d::Zero();  // the fingertip where it stopped
-  double least_mm = 0.0;   // the least distance met on the way, at most the lookahead
+  double least_mm = 0.0;                            // the least distance met on the way, at most the lookahead
 };
 HandSweep sweepRigidHand(PoseEvaluator& eval, const RigidHand& hand, std::vector<Eigen::Isometry3d>& poses,
                          const Eigen::Matrix3d& R_W, const Eigen::Vector3d& p_TS, const Eigen::Vector3d& p_NS,
@@ -141,8 +141,8 @@ struct StepDistances {
   double self_mm = std::numeric_limits<double>::infinity();
   ShapeDistance obstacle_contact, self_contact;
 };
-StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb,
-                            double step_mm, double obstacle_bound, double self_bound, double self_contact_mm);
+StepDistances stepDistances(PoseEvaluator& eval, const Eigen::VectorXd* qa, const Eigen::VectorXd& qb, double step_mm,
+                            double obstacle_bound, double self_bound, double self_contact_mm);
 
 // Section 4.2's last improvement: from q (the trimmed insertion's last
 // configuration), drag the fingertip on toward p_N with collision avoidance

@@ -17,20 +17,20 @@ struct GapRegion {
 
 // Names follow the paper (Fig. 4 to 6, Eq. 3).
 struct StudyParameters {
-  double theta_min_deg = -90.0;       // wrist rotation sweep
+  double theta_min_deg = -90.0;  // wrist rotation sweep
   double theta_max_deg = 90.0;
   double theta_step_deg = 5.0;
-  int n1 = 10;                        // max valid samples of end-effector positions per angle
-  int n2 = 100;                       // max attempts per sample
-  double sigma_mm = 10.0;             // std. dev. of the random shift
-  double sphere_diameter_mm = 10.0;   // sphere S
+  int n1 = 10;                       // max valid samples of end-effector positions per angle
+  int n2 = 100;                      // max attempts per sample
+  double sigma_mm = 10.0;            // std. dev. of the random shift
+  double sphere_diameter_mm = 10.0;  // sphere S
   double preferred_clearance_mm = 15.0;
   double waypoint_spacing_mm = 10.0;
-  int insertion_steps = 20;           // waypoints along p_TS -> p_NS
-  double eta = 1.0;                   // repulsive potential, Eq. 3
+  int insertion_steps = 20;  // waypoints along p_TS -> p_NS
+  double eta = 1.0;          // repulsive potential, Eq. 3
   double d_star_mm = 20.0;
   std::uint64_t seed = 1;
-  int threads = 0;                    // 0 = all cores
+  int threads = 0;  // 0 = all cores
   int top_n = 3;
 };
 

@@ -15,10 +15,10 @@ namespace narrowgap {
 
 struct ReachBall {
   Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  // the arm's first joint (sternoclavicular) at q
-  double radius_mm = 0.0;     // arm_mm + trunk_mm + lean_mm
-  double arm_mm = 0.0;        // the arm's chain stretched straight: first arm joint to the middle fingertip
-  double trunk_mm = 0.0;      // farthest the spine's joints move the arm's first joint, within their limits
-  double lean_mm = 0.0;       // what a locked foot adds: the pelvis turning with the spine, and shifting
+  double radius_mm = 0.0;                              // arm_mm + trunk_mm + lean_mm
+  double arm_mm = 0.0;    // the arm's chain stretched straight: first arm joint to the middle fingertip
+  double trunk_mm = 0.0;  // farthest the spine's joints move the arm's first joint, within their limits
+  double lean_mm = 0.0;   // what a locked foot adds: the pelvis turning with the spine, and shifting
   bool contains(const Eigen::Vector3d& p_W) const { return (p_W - center_W).norm() <= radius_mm; }
   double beyondMm(const Eigen::Vector3d& p_W) const { return (p_W - center_W).norm() - radius_mm; }
 };

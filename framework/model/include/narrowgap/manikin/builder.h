@@ -17,7 +17,6 @@ std::shared_ptr<const ManikinModel> buildDefaultManikin(double stature_mm = 1755
 // The standing posture (feet together, arms by the sides) with the point
 // midway between the ankles at (x, y) on the floor and the manikin facing
 // `yaw_rad` (0 faces +x, its left hand side is +y).
-Eigen::VectorXd standingConfiguration(const ManikinModel& model, const Eigen::Vector2d& position_mm,
-                                      double yaw_rad);
+Eigen::VectorXd standingConfiguration(const ManikinModel& model, const Eigen::Vector2d& position_mm, double yaw_rad);
 
 }  // namespace narrowgap

@@ -17,12 +17,12 @@ namespace narrowgap {
 struct KinematicsData {
   explicit KinematicsData(const ManikinModel& model);
 
-  Eigen::VectorXd q;                     // the configuration of the last forwardKinematics()
-  std::vector<Eigen::Isometry3d> X_WL;   // link poses
-  std::vector<Eigen::Vector3d> axis_W;   // joint axes in W
-  std::vector<Eigen::Vector3d> p_WJ;     // joint origins in W
-  std::vector<Eigen::Isometry3d> X_WF;   // frame poses (updateFrames)
-  std::vector<Eigen::Isometry3d> X_WS;   // body shape poses (updateShapes)
+  Eigen::VectorXd q;                    // the configuration of the last forwardKinematics()
+  std::vector<Eigen::Isometry3d> X_WL;  // link poses
+  std::vector<Eigen::Vector3d> axis_W;  // joint axes in W
+  std::vector<Eigen::Vector3d> p_WJ;    // joint origins in W
+  std::vector<Eigen::Isometry3d> X_WF;  // frame poses (updateFrames)
+  std::vector<Eigen::Isometry3d> X_WS;  // body shape poses (updateShapes)
 };
 
 // Link poses, joint axes and origins for configuration q (size dof()).

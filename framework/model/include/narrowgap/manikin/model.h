@@ -27,15 +27,15 @@ namespace narrowgap {
 enum class JointType { kRevolute, kPrismatic };
 
 struct Link {
-  std::string name;         // link name, e.g. "RightForearm"
-  std::string joint_name;   // the joint that moves it, e.g. "JointRightElbow"
-  int parent = -1;          // parent link, -1 for the world
+  std::string name;        // link name, e.g. "RightForearm"
+  std::string joint_name;  // the joint that moves it, e.g. "JointRightElbow"
+  int parent = -1;         // parent link, -1 for the world
   JointType type = JointType::kRevolute;
   Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  // unit
-  double lower = 0.0;       // joint limits, rad or mm
+  double lower = 0.0;                                 // joint limits, rad or mm
   double upper = 0.0;
-  double neutral = 0.0;     // comfortable value the IK's comfort term pulls toward
+  double neutral = 0.0;         // comfortable value the IK's comfort term pulls toward
   double comfort_weight = 0.0;  // weight of (q - neutral) in the comfort objective, per rad or per mm
   double mass_kg = 0.0;
   Eigen::Vector3d com_L = Eigen::Vector3d::Zero();  // centre of mass in the link frame, mm
@@ -52,14 +52,14 @@ enum class Side { kRight, kLeft };
 
 // The parts of one arm the insertion planner needs.
 struct HandInfo {
-  int end_effector = -1;    // frame: tip of the middle finger (the paper's EF)
-  int index_tip = -1;       // frame: tip of the index finger
-  int ring_tip = -1;        // frame: tip of the ring finger
-  int wrist_rotation = -1;  // link whose joint is Joint{Right,Left}WristRotation
-  int shoulder_root = -1;   // first link of the arm chain (the clavicle)
-  std::vector<int> hand_shapes;  // body shapes of the hand (palm and fingers)
-  std::vector<int> arm_shapes;   // body shapes from the clavicle to the wrist, the hand excluded
-  double hand_thickness_mm = 0.0;  // palm thickness at metacarpale III
+  int end_effector = -1;             // frame: tip of the middle finger (the paper's EF)
+  int index_tip = -1;                // frame: tip of the index finger
+  int ring_tip = -1;                 // frame: tip of the ring finger
+  int wrist_rotation = -1;           // link whose joint is Joint{Right,Left}WristRotation
+  int shoulder_root = -1;            // first link of the arm chain (the clavicle)
+  std::vector<int> hand_shapes;      // body shapes of the hand (palm and fingers)
+  std::vector<int> arm_shapes;       // body shapes from the clavicle to the wrist, the hand excluded
+  double hand_thickness_mm = 0.0;    // palm thickness at metacarpale III
   double finger_thickness_mm = 0.0;  // thickest finger depth
 };
 
