@@ -52,12 +52,7 @@ Subcommand addCompareCommand(CLI::App& parent) {
   app->add_option("--runs", args->runs, "Seeds per stack: seed, seed + 1, ...")
       ->check(CLI::Range(1, 1000000))
       ->type_name("N");
-  app->add_option("--out", args->out,
-                  "Output folder (default: the study's output.dir, else out/<study name>); it must be new, empty "
-                  "or an earlier narrowgap comparison")
-      ->type_name("DIR");
-  app->add_flag("--force", args->force,
-                "Write into a folder that holds other files too (narrowgap replaces only files it wrote itself)");
+  addOutputArguments(*app, args->out, args->force, "comparison");
   app->add_flag("--quiet,-q", args->quiet, "No progress bar, no per-run lines, no table");
   return {app, [args] { return compareCommand(*args); }};
 }

@@ -65,12 +65,7 @@ Subcommand addRunCommand(CLI::App& parent) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* app = parent.add_subcommand("run", "Plan a study and write its result folder");
   addStudyArguments(*app, args->study_file, args->overrides);
-  app->add_option("--out", args->out,
-                  "Result folder (default: the study's output.dir, else out/<study name>); it must be new, empty "
-                  "or an earlier narrowgap result")
-      ->type_name("DIR");
-  app->add_flag("--force", args->force,
-                "Write into a folder that holds other files too (narrowgap replaces only files it wrote itself)");
+  addOutputArguments(*app, args->out, args->force, "result");
   app->add_flag("--quiet,-q", args->quiet, "No progress bar, no summary");
   return {app, [args] { return runCommand(*args); }};
 }

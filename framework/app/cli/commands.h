@@ -37,6 +37,10 @@ Subcommand addCompareCommand(CLI::App& parent);
 // Registers the positional STUDY.yaml and the repeatable --set KEY=VALUE.
 void addStudyArguments(CLI::App& command, std::string& study_file, std::vector<std::string>& overrides);
 
+// --out DIR and --force, as `run` and `compare` take them; `what` names what
+// an earlier folder must hold to be written over ("result", "comparison").
+void addOutputArguments(CLI::App& command, std::string& out, bool& force, const std::string& what);
+
 // Loads the study; a missing file is bad input like any other.
 Study loadStudyFile(const std::string& study_file, const std::vector<std::string>& overrides);
 

@@ -18,6 +18,17 @@ void addStudyArguments(CLI::App& command, std::string& study_file, std::vector<s
       ->take_all();
 }
 
+void addOutputArguments(CLI::App& command, std::string& out, bool& force, const std::string& what) {
+  command
+      .add_option("--out", out,
+                  "Output folder (default: the study's output.dir, else out/<study name>); it must be new, empty "
+                  "or an earlier narrowgap " +
+                      what)
+      ->type_name("DIR");
+  command.add_flag("--force", force,
+                   "Write into a folder that holds other files too (narrowgap replaces only files it wrote itself)");
+}
+
 Study loadStudyFile(const std::string& study_file, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (!std::filesystem::exists(study_file, ec)) throw InputError(study_file, 0, "", "no such study file");
