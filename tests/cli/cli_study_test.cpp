@@ -108,6 +108,29 @@ TEST(CliStudy, RunWritesToOutAndItsExitStatusMatchesTheResult) {
   EXPECT_EQ(result.at("study").get<std::string>(), "engine_bay_pipes");
 }
 
+// A sphere path the planner's time limit cut is no verdict on the gap: its
+// own exit status (4), status "error" with the reason, never "no_plan". The
+// slot's route needs a search (the straight way is blocked by the panel),
+// which one microsecond cannot finish.
+TEST(CliStudy, ASpherePathCutByTheTimeLimitIsNoVerdict) {
+  ScratchDir dir;
+  const fs::path out = dir.path() / "result";
+  const fs::path study = fs::path(NARROWGAP_SOURCE_DIR) / "configs" / "tests" / "panel_horizontal_slot_35.yaml";
+  const CliResult r = runCli(
+      {"run", study.string(), "--out", out.string(), "--quiet", "--set", "stack.planner.options.time_limit=0.000001"});
+  ASSERT_EQ(r.status, 4) << r.output;
+  EXPECT_NE(r.output.find("no verdict: "), std::string::npos) << r.output;
+  std::ifstream in(out / "result.json");
+  ASSERT_TRUE(in.good()) << "no result.json in --out: " << r.output;
+  const nlohmann::json result = nlohmann::json::parse(in);
+  EXPECT_EQ(result.at("status").get<std::string>(), "error");
+  EXPECT_FALSE(result.at("success").get<bool>());
+  const std::string reason = result.at("reason").get<std::string>();
+  EXPECT_NE(reason.find("cut by the planner's time limit"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("stack.planner.options.time_limit"), std::string::npos) << reason;
+  EXPECT_EQ(result.at("sphere_path").at("status").get<std::string>(), "time_limit");
+}
+
 TEST(CliStudy, CompareWritesTheTableCsvAndOmplLogForEveryStackAndSeed) {
   ScratchDir dir;
   const fs::path out = dir.path() / "comparison";

@@ -218,7 +218,9 @@ TEST_P(PlannerConformanceTest, ReportsNoPathThroughClosedWallWithinTimeLimit) {
   const auto t0 = std::chrono::steady_clock::now();
   const PathResult result = planNoThrow(*planner, request(scene, limit, 1), scene.world);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(result.status, PathStatus::kNoPath) << pathStatusName(result.status);
+  // No path, or (API 1.2) cut by the time limit: never a path, never another failure.
+  EXPECT_TRUE(result.status == PathStatus::kNoPath || result.status == PathStatus::kTimeLimit)
+      << pathStatusName(result.status);
   EXPECT_FALSE(result.message.empty()) << "no reason given";
   EXPECT_LE(elapsed, limit + GetParam().time_slack_s);
   EXPECT_LE(result.planning_time_s, limit + GetParam().time_slack_s);

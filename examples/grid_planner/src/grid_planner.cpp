@@ -90,6 +90,8 @@ SearchResult searchPath(const PathRequest& request, const Options& options, cons
     inputs.tube_radius_mm = options.refine_radius_mm;
     SearchResult refined = searchLattice(inputs, options, clearance);
     how += "; refinement: " + refined.message;
+    // A refinement the clock cut would make the path depend on the machine's load.
+    if (refined.outcome == SearchOutcome::kTimeLimit) return refined;
     if (refined.outcome == SearchOutcome::kFound) search = std::move(refined);
   }
   return search;
@@ -170,6 +172,10 @@ PathResult GridPlanner::plan(const PathRequest& request, narrowgap::CollisionWor
         searchPath(request, options_, clearance, c_start, c_goal,
                    t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s)), how);
     if (search.outcome == SearchOutcome::kTooLarge) return finish(PathStatus::kFailed, search.message);
+    if (search.outcome == SearchOutcome::kTimeLimit) {
+      return finish(PathStatus::kTimeLimit, "cut at " + mm(time_limit_s) + " s by the time limit (" + search.message +
+                                                "): raise the planner's time_limit (stack.planner.options.time_limit)");
+    }
     if (search.outcome != SearchOutcome::kFound) return finish(PathStatus::kNoPath, "no path: " + search.message);
     path = options_.shortcut
                ? shortcut(search.path, request.preferred_clearance_mm, options_.shortcut_slack_mm, clearance)

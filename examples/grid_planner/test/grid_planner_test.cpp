@@ -135,8 +135,10 @@ TEST(GridPlanner, StopsAtItsOwnTimeLimit) {
   options.set("max_nodes", "100000000");
   GridPlanner planner({}, options);
   const auto result = planner.plan(scene.request, scene.world);
-  EXPECT_EQ(result.status, PathStatus::kNoPath);
+  // Cut by the clock, not a verdict: its own status, and the option to raise.
+  EXPECT_EQ(result.status, PathStatus::kTimeLimit) << pathStatusName(result.status);
   EXPECT_NE(result.message.find("time limit"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("stack.planner.options.time_limit"), std::string::npos) << result.message;
   EXPECT_LT(result.planning_time_s, 0.2 + 0.3);
 }
 

@@ -52,6 +52,9 @@ int runCommand(const RunArguments& args) {
     case RunStatus::kNoPlan:
       std::cerr << "no plan: " << outcome.reason << "; results in " << folder.string() << "\n";
       return kExitNoPlan;
+    case RunStatus::kTimeLimit:
+      std::cerr << "no verdict: " << outcome.reason << "; results in " << folder.string() << "\n";
+      return kExitTimeLimit;
     case RunStatus::kError:
       break;
   }

@@ -21,6 +21,7 @@ inline constexpr int kExitPlanFound = 0;
 inline constexpr int kExitInternalError = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNoPlan = 3;
+inline constexpr int kExitTimeLimit = 4;  // a time limit cut the run short: no verdict
 
 struct Subcommand {
   CLI::App* app = nullptr;

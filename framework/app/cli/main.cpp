@@ -1,7 +1,8 @@
 // narrowgap: plans how a manikin's hand gets into a narrow gap of an assembly.
 // Parses the command line, runs one subcommand and maps its outcome to the
-// exit status: 0 plan found, 3 no plan, 2 bad input (and output errors),
-// 1 internal error, 130/143 stopped by SIGINT/SIGTERM.
+// exit status: 0 plan found, 3 no plan, 4 cut by a time limit (no verdict),
+// 2 bad input (and output errors), 1 internal error, 130/143 stopped by
+// SIGINT/SIGTERM.
 #include <unistd.h>
 
 #include <exception>
@@ -21,8 +22,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("narrowgap ") + NARROWGAP_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit status: 0 plan found, 3 ran but no plan, 2 bad input or an output folder refused or not writable,\n"
-      "1 internal error, 130 and 143 stopped by Ctrl-C (SIGINT) and SIGTERM.\n"
+      "Exit status: 0 plan found, 3 ran but no plan, 4 a time limit cut the run short (no verdict), 2 bad input\n"
+      "or an output folder refused or not writable, 1 internal error, 130 and 143 stopped by Ctrl-C (SIGINT) and\n"
+      "SIGTERM.\n"
       "Run `narrowgap <command> --help` for a command's options.");
   const Subcommand commands[] = {addRunCommand(app), addValidateCommand(app), addPluginsCommand(app),
                                  addCompareCommand(app)};

@@ -35,6 +35,10 @@ struct PathRequest {
   double sphere_radius_mm = 5.0;
   // Clearance the planner tries to keep (not guaranteed), mm.
   double preferred_clearance_mm = 15.0;
+  // A wall-clock guard, seconds. A planner stops on budgets of its own
+  // (iterations, states) so that a seed gives one path however loaded the
+  // machine; when this limit cuts it short it returns kTimeLimit, never a
+  // path found in the time it happened to have.
   double time_limit_s = 2.0;
   Aabb bounds;  // where the sphere's centre may go
   std::uint64_t seed = 1;
@@ -51,6 +55,10 @@ enum class PathStatus {
   kInvalidStart,  // the sphere at the start touches an obstacle or leaves the bounds
   kInvalidGoal,
   kFailed,  // internal failure; message says why
+  // (API 1.2) The wall-clock time limit cut the search before its budgets
+  // were spent: no verdict, since a cut search gives a path that depends on
+  // the machine's speed and load. The message names the limit and the stage.
+  kTimeLimit,
 };
 
 inline const char* pathStatusName(PathStatus status) {
@@ -65,6 +73,8 @@ inline const char* pathStatusName(PathStatus status) {
       return "invalid_goal";
     case PathStatus::kFailed:
       return "failed";
+    case PathStatus::kTimeLimit:
+      return "time_limit";
   }
   return "unknown";
 }

@@ -90,7 +90,8 @@ constexpr Attempt kAttempts[] = {{1.0, 1000}, {0.25, 2000}, {0.1, 4000}};
 
 // The first route found by the attempts in order, with budgets doubling each
 // round for `rounds` rounds: a budget of iterations, so the route depends on
-// the seed alone; the deadline only guards against a runaway search.
+// the seed alone; the deadline only guards against a runaway search, and
+// when it passes the attempts say so (stopped_by_time) whatever they found.
 SearchAttempts searchFeasible(SphereProbe& probe, CollisionWorld& world, const Eigen::Vector3d& start,
                               const Eigen::Vector3d& goal, SearchSettings settings, int rounds,
                               std::uint64_t first_attempt, const Deadline& deadline) {
@@ -140,6 +141,8 @@ SearchAttempts searchFeasible(SphereProbe& probe, CollisionWorld& world, const E
     }
     if (out.stopped_by_time) break;
   }
+  // A search or retraction the deadline ended in the last attempt leaves nothing to tell it from a failed one.
+  if (deadline.passed()) out.stopped_by_time = true;
   std::string radii;
   for (const Attempt& a : kAttempts) radii += (radii.empty() ? "" : ", ") + mm(a.radius_share * probe.radiusMm());
   out.summary = std::to_string(count) + " RRTConnect attempts (sphere radius " + radii + " mm), " +
@@ -250,17 +253,28 @@ SearchSettings routeSearchSettings(const PathRequest& request, const Options& op
 }
 
 // A feasible route with what was done to find it; `no_path` says why there is
-// none (then `path` is empty).
+// none (then `path` is empty); `cut` names the stage the time limit cut short
+// (then nothing of the route may be returned).
 struct Route {
   Polyline path;
   std::string note;
-  bool stopped_by_time = false;
+  std::string cut;
   std::string no_path;
 };
 
+// The answer when the time limit cut `stage` short: no path, since one found
+// in the time the machine happened to give would change with its load.
+PathResult timeLimitResult(const std::string& stage, double time_limit) {
+  return failure(PathStatus::kTimeLimit,
+                 "cut at " + mm(time_limit) + " s by the time limit, in " + stage +
+                     ", before the planner's budgets were spent; a path found in the time the machine happened to "
+                     "give would change with its load, so none is returned: raise the planner's time_limit "
+                     "(stack.planner.options.time_limit)");
+}
+
 // Why the first route's attempts found nothing, with the narrowest passage a
 // shrunk sphere went through.
-std::string noRouteMessage(const SearchAttempts& attempts, const PathRequest& request, double time_limit) {
+std::string noRouteMessage(const SearchAttempts& attempts, const PathRequest& request) {
   const double radius = request.sphere_radius_mm;
   const double reach = request.reach_radius_mm;
   std::string why = "no route for the sphere S (diameter " + mm(2.0 * radius) + " mm) from p_I to p_G";
@@ -269,9 +283,7 @@ std::string noRouteMessage(const SearchAttempts& attempts, const PathRequest& re
     why += "; the narrowest passage on the best route found is about " + mm(attempts.narrowest_passage_mm) +
            " mm wide, the sphere needs " + mm(2.0 * radius) + " mm";
   }
-  why += " (" + attempts.summary +
-         (attempts.stopped_by_time ? ", stopped by the time limit of " + mm(time_limit) + " s" : "") + ")";
-  return why;
+  return why + " (" + attempts.summary + ")";
 }
 
 // A found route shortened by OMPL's simplifier, then pulled taut, each step
@@ -292,7 +304,7 @@ Polyline shortenedRoute(SphereProbe& probe, const Polyline& found, const SearchS
 // to meet (over a panel rather than through its slot); the shortest of
 // several independent ones is the route a hand would take.
 Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest& request, const Options& options,
-                    SearchSettings search, const Deadline& deadline, double time_limit) {
+                    SearchSettings search, const Deadline& deadline) {
   const Eigen::Vector3d& start = request.start_W;
   const Eigen::Vector3d& goal = request.goal_W;
   Route out;
@@ -314,15 +326,23 @@ Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest
     const SearchAttempts attempts =
         searchFeasible(probe, world, start, goal, search, route == 0 ? options.max_rounds : options.route_rounds,
                        static_cast<std::uint64_t>(route) * kAttemptsPerRoute + 1, deadline);
-    out.stopped_by_time = out.stopped_by_time || attempts.stopped_by_time;
+    const std::string which = "route " + std::to_string(route + 1) + " of " + std::to_string(options.routes);
+    if (attempts.stopped_by_time) {
+      out.cut = "the search of " + which;
+      return out;
+    }
     if (attempts.path.empty()) {
       if (route > 0) continue;
-      out.no_path = noRouteMessage(attempts, request, time_limit);
+      out.no_path = noRouteMessage(attempts, request);
       return out;
     }
     if (route == 0) first_summary = attempts.summary;
     search.attempt = kSimplifierAttempt + static_cast<std::uint64_t>(route) * kAttemptsPerRoute;
     Polyline path = shortenedRoute(probe, attempts.path, search, options.simplify_rounds, deadline);
+    if (deadline.passed()) {
+      out.cut = "the shortening of " + which;
+      return out;
+    }
     const double length = pathLength(path);
     ++found;
     longest = std::max(longest, length);
@@ -330,7 +350,7 @@ Route feasibleRoute(SphereProbe& probe, CollisionWorld& world, const PathRequest
       best_length = length;
       out.path = std::move(path);
     }
-    if (best_length <= kGoodEnoughRatio * direct || deadline.passed()) break;
+    if (best_length <= kGoodEnoughRatio * direct) break;
   }
   out.note = first_summary + "; shortest of " + std::to_string(found) + " route(s) in " + std::to_string(tried) +
              " searches: " + mm(best_length) + " mm (longest " + mm(longest) + " mm, straight distance " + mm(direct) +
@@ -354,6 +374,10 @@ void optimizeRoute(SphereProbe& probe, const PathRequest& request, const Options
   optimize.hint_fraction = kHintFraction;
   optimize.attempt = kOptimizerAttempt;
   const SearchOutcome outcome = searchWithOmpl(probe, request.start_W, request.goal_W, optimize, deadline);
+  if (outcome.stopped_by_time) {
+    route.cut = options.algorithm + "'s optimisation";
+    return;
+  }
   const double longest = (1.0 + options.max_stretch) * pathLength(route.path);
   if (outcome.solved && pathLength(outcome.path) > longest) {
     route.note += "; " + options.algorithm + "'s path left out (it lengthened the route by more than " +
@@ -362,13 +386,16 @@ void optimizeRoute(SphereProbe& probe, const PathRequest& request, const Options
     // Shortcuts judged by the objective keep what the optimizer gained.
     const Polyline simplified =
         simplifyWithOmpl(probe, outcome.path, optimize, options.simplify_rounds, true, deadline);
+    if (deadline.passed()) {
+      route.cut = "the simplification of " + options.algorithm + "'s path";
+      return;
+    }
     route.path = checkPath(probe, simplified, resolution).free ? simplified : outcome.path;
     route.note += "; " + options.algorithm + " optimised it (" + std::to_string(outcome.iterations) + " iterations)";
   } else {
     route.note +=
         "; " + options.algorithm + " found no path of its own (" + std::to_string(outcome.iterations) + " iterations)";
   }
-  route.stopped_by_time = route.stopped_by_time || outcome.stopped_by_time;
 }
 
 // Clearance, traded against length: the smoothing may lengthen the route
@@ -384,6 +411,10 @@ Polyline smoothedRoute(SphereProbe& probe, const Options& options, double prefer
   smoothing.check_spacing_mm = resolution;
   const Polyline smoothed = smoothForClearance(probe, route.path, smoothing, deadline);
   const Polyline reduced = reduceKeepingClearance(probe, smoothed, smoothing, deadline);
+  if (deadline.passed()) {
+    route.cut = "the clearance smoothing";
+    return route.path;
+  }
   const double longest = (1.0 + options.max_stretch) * pathLength(route.path);
   for (const Polyline* candidate : {&reduced, &smoothed}) {
     if (pathLength(*candidate) <= longest && checkPath(probe, *candidate, resolution).free) return *candidate;
@@ -448,17 +479,17 @@ PathResult OmplPlanner::planChecked(const PathRequest& request, CollisionWorld& 
   }
 
   const SearchSettings search = routeSearchSettings(request, options_, probe);
-  Route route = feasibleRoute(probe, world, request, options_, search, deadline, time_limit);
+  Route route = feasibleRoute(probe, world, request, options_, search, deadline);
+  if (!route.cut.empty()) return timeLimitResult(route.cut, time_limit);
   if (!route.no_path.empty()) return failure(PathStatus::kNoPath, route.no_path);
-  if (isOptimizingAlgorithm(options_.algorithm) && !deadline.passed()) {
+  if (isOptimizingAlgorithm(options_.algorithm)) {
     optimizeRoute(probe, request, options_, search, deadline, route);
+    if (!route.cut.empty()) return timeLimitResult(route.cut, time_limit);
   }
   Polyline best = route.path;
-  if (options_.smooth_iterations > 0 && preferred > 0.0 && !deadline.passed()) {
+  if (options_.smooth_iterations > 0 && preferred > 0.0) {
     best = smoothedRoute(probe, options_, preferred, deadline, route);
-  }
-  if (route.stopped_by_time || deadline.passed()) {
-    route.note += "; stopped by the time limit (" + mm(time_limit) + " s): another run may differ";
+    if (!route.cut.empty()) return timeLimitResult(route.cut, time_limit);
   }
   return checkedResult(probe, best, resolution, route.note);
 }

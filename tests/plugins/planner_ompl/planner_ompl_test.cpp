@@ -108,9 +108,37 @@ TEST(OmplPlannerPlugin, TimeLimitOptionOverridesTheRequest) {
   PathRequest r = test::holeScene(world, /*with_hole=*/false);
   r.time_limit_s = 60.0;
   const PathResult result = planner->plan(r, world);
-  EXPECT_EQ(result.status, PathStatus::kNoPath);
+  // The closed wall exhausts no budget within 0.3 s: the clock cut it, which is no verdict.
+  EXPECT_EQ(result.status, PathStatus::kTimeLimit) << pathStatusName(result.status) << ": " << result.message;
   EXPECT_LT(result.planning_time_s, 10.0);  // far below the request's 60 s
-  EXPECT_NE(result.message.find("0.3 s"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("cut at 0.3 s"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("stack.planner.options.time_limit"), std::string::npos) << result.message;
+}
+
+// A search the clock cuts in any stage returns no path: a path found in the
+// time the machine gave would differ on a loaded one. Limits from one that
+// cuts the first search to one that cuts late stages; each answer is either
+// the full plan (the same path every time) or kTimeLimit.
+TEST(OmplPlannerPlugin, ACutSearchNeverReturnsAPath) {
+  ObstacleWorld world;
+  PathRequest r = test::holeScene(world, /*with_hole=*/true);
+  r.time_limit_s = 60.0;
+  const PathResult full = makePlanner()->plan(r, world);
+  ASSERT_TRUE(full.solved()) << full.message;
+  int cut = 0;
+  for (const char* limit : {"0.000001", "0.001", "0.01", "0.03", "0.1"}) {
+    SCOPED_TRACE(limit);
+    const PathResult result = makePlanner({{"time_limit", limit}})->plan(r, world);
+    if (result.status == PathStatus::kTimeLimit) {
+      ++cut;
+      EXPECT_TRUE(result.waypoints_W.empty());
+      EXPECT_NE(result.message.find("by the time limit, in "), std::string::npos) << result.message;
+    } else {
+      ASSERT_TRUE(result.solved()) << pathStatusName(result.status) << ": " << result.message;
+      EXPECT_EQ(result.waypoints_W, full.waypoints_W);
+    }
+  }
+  EXPECT_GE(cut, 1);  // 1 microsecond cuts the first search
 }
 
 TEST(OmplPlannerPlugin, DefaultDoesNotSpendItsTimeLimitOnAnEasyStudy) {

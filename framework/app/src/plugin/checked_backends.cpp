@@ -197,6 +197,7 @@ class CheckedPathPlanner final : public PathPlanner {
       case PathStatus::kInvalidStart:
       case PathStatus::kInvalidGoal:
       case PathStatus::kFailed:
+      case PathStatus::kTimeLimit:
         break;
       default:
         guard_->fail("plan", "returned unknown status " + std::to_string(static_cast<int>(result.status)));

@@ -189,6 +189,14 @@ void runHand(const Study& study, PreparedStudy& prepared, const RunSettings& set
   path_time += secondsSince(path_start);
   const bool solved = path.solved();
   record.sphere_paths[side] = path;
+  if (path.status == PathStatus::kTimeLimit) {
+    reasons.push_back(std::string("no verdict for the ") + sideName(side) +
+                      " hand: the sphere path from its fingertip to p_G was cut by the planner's time limit, which "
+                      "says nothing about the gap (" +
+                      path.message + ")");
+    record.waypoints[side] = {};
+    return;
+  }
   if (!solved) {
     reasons.push_back(std::string("no path for the sphere S from the ") + sideName(side) + " fingertip to p_G: " +
                       pathStatusName(path.status) + (path.message.empty() ? "" : " (" + path.message + ")"));
@@ -221,7 +229,10 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
       record.chosen = static_cast<int>(h);
   }
   const bool success = record.chosen >= 0 && record.hands[record.chosen].success();
-  record.status = success ? "success" : "no_plan";
+  // A hand whose search the clock cut has no verdict; without a plan of another hand, neither has the run.
+  bool cut = false;
+  for (const auto& [side, path] : record.sphere_paths) cut = cut || path.status == PathStatus::kTimeLimit;
+  record.status = success ? "success" : cut ? "error" : "no_plan";
   if (!success) {
     for (const auto& r : reasons) record.reason += (record.reason.empty() ? "" : "; ") + r;
   }
@@ -236,7 +247,8 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
   throwIfInterrupted("the last stage");
   writeResultFolder(settings.output_dir, study, prepared, record, settings.force);
   if (log) printSummary(*log, study, prepared, record, settings.output_dir);
-  return RunOutcome{success ? RunStatus::kSuccess : RunStatus::kNoPlan, record.reason, settings.output_dir};
+  const RunStatus status = success ? RunStatus::kSuccess : cut ? RunStatus::kTimeLimit : RunStatus::kNoPlan;
+  return RunOutcome{status, record.reason, settings.output_dir};
 }
 
 }  // namespace narrowgap

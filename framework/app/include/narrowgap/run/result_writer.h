@@ -22,7 +22,7 @@ namespace narrowgap {
 
 // Everything one run found, for one or both hands.
 struct RunRecord {
-  std::string status;  // success | no_plan | error
+  std::string status;  // success | no_plan | error (a time limit cut the run: no verdict)
   std::string reason;
   std::vector<HandPlan> hands;  // in the order tried
   int chosen = -1;              // index into hands of the reported plan, -1 if none planned

@@ -13,7 +13,9 @@
 
 namespace narrowgap {
 
-enum class RunStatus { kSuccess, kNoPlan, kError };
+// kTimeLimit: no plan, and a time limit cut a search short (the sphere
+// path's), so the run gives no verdict; its result folder says which.
+enum class RunStatus { kSuccess, kNoPlan, kError, kTimeLimit };
 
 struct RunSettings {
   std::filesystem::path output_dir;  // where the result folder goes (already resolved by the caller)
