@@ -42,6 +42,7 @@ add_library(narrowgap_report_assets OBJECT ${generated})
 set_target_properties(narrowgap_report_assets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 target_sources(narrowgap_app PRIVATE
+  display_scene.cpp
   gltf_writer.cpp
   html_report.cpp
   tessellation.cpp

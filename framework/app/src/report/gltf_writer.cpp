@@ -245,7 +245,7 @@ std::string glbFile(const GltfContent& content) {
   for (const Obstacle& o : content.scene->obstacles) {
     json node = trs(o.X_WO);
     node["name"] = o.name;
-    const int mesh = b.addMesh(o.name, tessellate(o.shape, 32), kObstacle);
+    const int mesh = b.addMesh(o.name, tessellate(o.shape, kObstacleSegments), kObstacle);
     if (mesh >= 0) node["mesh"] = mesh;
     b.addChild(root, b.addNode(node));
   }

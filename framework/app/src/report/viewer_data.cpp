@@ -89,7 +89,7 @@ json viewerJson(const ViewerContent& c) {
   if (c.motions.empty()) throw std::invalid_argument("viewerJson: no motion");
   json obstacles = json::array();
   for (const Obstacle& o : c.scene->obstacles) {
-    json entry = surfaceJson(tessellate(o.shape, 32));
+    json entry = surfaceJson(tessellate(o.shape, kObstacleSegments));
     entry["name"] = o.name;
     entry["shape"] = shapeTypeName(o.shape.type);
     entry["matrix"] = matrixJson(o.X_WO);

@@ -7,6 +7,7 @@
 
 #include "narrowgap/insertion/pose_evaluator.h"
 #include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/report/display_scene.h"
 #include "narrowgap/report/gltf_writer.h"
 #include "narrowgap/report/html_report.h"
 #include "narrowgap/report/viewer_data.h"
@@ -180,12 +181,29 @@ std::vector<ViewerMotion> viewerMotions(const PreparedStudy& prepared, const Run
   return out;
 }
 
+// The scene as the report and the glTF draw it: within the study's budget
+// of triangles, at full resolution around the gap.
+DisplayScene studyDisplayScene(const Study& study, const SceneGeometry& scene) {
+  DisplayBudget budget;
+  budget.triangles = static_cast<std::size_t>(study.display.triangles);
+  budget.keep_center_W = study.task.gap ? study.task.gap->center_mm : study.task.goal_mm;
+  budget.keep_radius_mm = study.display.full_resolution_radius_mm;
+  return displayScene(scene, budget);
+}
+
+json displayJson(const Study& study, const DisplayScene& display) {
+  return {{"scene_triangles", display.scene_triangles},
+          {"drawn_triangles", display.drawn_triangles},
+          {"cell", display.cell_mm},
+          {"full_resolution_radius", study.display.full_resolution_radius_mm}};
+}
+
 // report.html and result.glb, from the same motions.
 void addViews(OutputFiles& files, const Study& study, const PreparedStudy& prepared, const RunRecord& record,
-              const json& result, Side side, CollisionWorld& world) {
+              const json& result, Side side, CollisionWorld& world, const SceneGeometry& drawn_scene) {
   ViewerContent view;
   view.model = prepared.model.get();
-  view.scene = prepared.scene.get();
+  view.scene = &drawn_scene;
   view.world = &world;
   view.side = side;
   view.motions = viewerMotions(prepared, record, side);
@@ -318,7 +336,9 @@ json resultJson(const Study& study, const PreparedStudy& prepared, const RunReco
 void writeResultFolder(const std::filesystem::path& dir, const Study& study, const PreparedStudy& prepared,
                        const RunRecord& record, bool force) {
   OutputFiles files;  // in the order of outputFileNames(OutputKind::kRun)
-  const json result = resultJson(study, prepared, record);
+  const DisplayScene display = studyDisplayScene(study, *prepared.scene);
+  json result = resultJson(study, prepared, record);
+  result["report_scene"] = displayJson(study, display);
   files.emplace_back("result.json", result.dump(2) + "\n");
   std::vector<Eigen::VectorXd> motion;
   Side side = prepared.hands.front();
@@ -330,7 +350,7 @@ void writeResultFolder(const std::filesystem::path& dir, const Study& study, con
   PoseEvaluator eval(prepared.model, *world);
   files.emplace_back("trajectory.csv", trajectoryCsv(*prepared.model, side, motion, eval));
   files.emplace_back("study.effective.yaml", effectiveStudyYaml(study));
-  addViews(files, study, prepared, record, result, side, *world);
+  addViews(files, study, prepared, record, result, side, *world, display.scene);
   writeOutputFiles(dir, OutputKind::kRun, files, force);
 }
 

@@ -172,11 +172,11 @@ std::string effectiveStudyYaml(const Study& study) {
   out << YAML::EndMap;
   emitParameters(out, study.parameters);
   emitLimits(out, study.limits);
-  if (study.output_dir) {
-    out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
-    text(out, "dir", study.output_dir->string());
-    out << YAML::EndMap;
-  }
+  out << YAML::Key << "output" << YAML::Value << YAML::BeginMap;
+  if (study.output_dir) text(out, "dir", study.output_dir->string());
+  out << YAML::Key << "scene_triangles" << YAML::Value << study.display.triangles;
+  number(out, "full_resolution_radius", study.display.full_resolution_radius_mm);
+  out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -219,12 +219,19 @@ void readParameters(const SourceNode& node, const InputLimits& limits, StudyPara
   limited("top_n", &out->top_n, 1, limits.top_n);
 }
 
-void readOutput(const SourceNode& node, std::optional<std::filesystem::path>* out) {
-  const MapReader o(node, "output", {"dir"});
+void readOutput(const SourceNode& node, const InputLimits& limits, Study* study) {
+  const MapReader o(node, "output", {"dir", "scene_triangles", "full_resolution_radius"});
   if (const SourceNode* dir = o.find("dir")) {
     const std::string text = study_detail::readString(*dir, "output.dir");
     if (text.empty()) fail(*dir, "output.dir", "expected a folder, got \"\"");
-    *out = std::filesystem::path(text);
+    study->output_dir = std::filesystem::path(text);
+  }
+  if (const SourceNode* n = o.find("scene_triangles")) {
+    study->display.triangles = study_detail::readInteger(*n, "output.scene_triangles", Bounds::atLeast(0.0));
+  }
+  if (const SourceNode* n = o.find("full_resolution_radius")) {
+    study->display.full_resolution_radius_mm =
+        study_detail::readLength(*n, "output.full_resolution_radius", limits.extent_mm, /*zero_allowed=*/true);
   }
 }
 
@@ -290,7 +297,7 @@ Study loadStudy(const std::filesystem::path& file, const std::vector<std::string
   if (study.stack.ik.where.empty()) study.stack.ik.where = study.where("stack.ik");
   if (study.stack.planner.where.empty()) study.stack.planner.where = study.where("stack.planner");
   if (const SourceNode* p = top.find("parameters")) readParameters(*p, study.limits, &study.parameters);
-  if (const SourceNode* o = top.find("output")) readOutput(*o, &study.output_dir);
+  if (const SourceNode* o = top.find("output")) readOutput(*o, study.limits, &study);
   return study;
 }
 

@@ -5,6 +5,11 @@ narrowgap_add_test(report_gltf_test
   LIBRARIES narrowgap::framework nlohmann_json::nlohmann_json Eigen3::Eigen
   LABELS unit)
 
+narrowgap_add_test(report_display_scene_test
+  SOURCES display_scene_test.cpp
+  LIBRARIES narrowgap::framework Eigen3::Eigen
+  LABELS unit)
+
 narrowgap_add_test(report_html_test
   SOURCES report_html_test.cpp
   LIBRARIES narrowgap::framework nlohmann_json::nlohmann_json Eigen3::Eigen

@@ -3,6 +3,8 @@
 // embedded data is result.json itself.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -45,12 +47,71 @@ struct Folder {
   RunOutcome outcome;
 };
 
-Folder runStudyFile(const fs::path& file, const std::string& tag) {
+Folder runStudyFile(const fs::path& file, const std::string& tag, const std::vector<std::string>& extra = {}) {
   static const PluginRegistry registry = PluginRegistry::discoverDefault();
   RunSettings settings;
   settings.output_dir = fs::path(NARROWGAP_BINARY_DIR) / "test-out" / "report" / tag;
   settings.quiet = true;
-  return {settings.output_dir, runStudy(loadStudy(file, kReduced), registry, settings)};
+  settings.force = true;
+  auto overrides = kReduced;
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return {settings.output_dir, runStudy(loadStudy(file, overrides), registry, settings)};
+}
+
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+}
+
+// A binary STL: a flat plate of side x side mm in z = 0, n x n cells of two triangles.
+void writePlateStl(const fs::path& file, int n, float side) {
+  std::ofstream out(file, std::ios::binary);
+  const std::string header(80, ' ');
+  out.write(header.data(), 80);
+  const auto count = static_cast<std::uint32_t>(2 * n * n);
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  const auto put = [&out](const std::array<float, 12>& v) {
+    out.write(reinterpret_cast<const char*>(v.data()), 48);
+    const std::uint16_t attribute = 0;
+    out.write(reinterpret_cast<const char*>(&attribute), 2);
+  };
+  const float h = side / static_cast<float>(n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const float x0 = h * i, y0 = h * j, x1 = x0 + h, y1 = y0 + h;
+      put({0, 0, 1, x0, y0, 0, x1, y0, 0, x1, y1, 0});
+      put({0, 0, 1, x0, y0, 0, x1, y1, 0, x0, y1, 0});
+    }
+  }
+}
+
+// engine_bay_pipes with one more obstacle: a plate of 80,000 triangles behind
+// the bulkhead, out of the hand's way.
+fs::path bigSceneStudy() {
+  const fs::path dir = fs::path(NARROWGAP_BINARY_DIR) / "test-out" / "report" / "big_scene_input";
+  fs::create_directories(dir);
+  writePlateStl(dir / "plate.stl", 200, 1000.0f);
+  std::string scene = readFile(kSource / "configs" / "scenes" / "engine_bay_pipes.yaml");
+  const std::string mesh = "file: meshes/radiator_condenser.stl";
+  const std::size_t at = scene.find(mesh);
+  EXPECT_NE(at, std::string::npos);
+  scene.replace(at, mesh.size(),
+                "file: " + (kSource / "configs" / "scenes" / "meshes" / "radiator_condenser.stl").string());
+  scene += "  - name: far_plate\n    shape: mesh\n    file: plate.stl\n    pose: {position: [1600, -500, 100]}\n";
+  writeText(dir / "scene.yaml", scene);
+  std::string study = readFile(kSource / "configs" / "studies" / "engine_bay_pipes.yaml");
+  const std::string include = "scene: {file: ../scenes/engine_bay_pipes.yaml}";
+  const std::size_t from = study.find(include);
+  EXPECT_NE(from, std::string::npos);
+  study.replace(from, include.size(), "scene: {file: scene.yaml}");
+  writeText(dir / "study.yaml", study);
+  return dir / "study.yaml";
+}
+
+json withoutTimesAndDrawing(json result) {
+  result.erase("timing");
+  result.erase("report_scene");
+  return result;
 }
 
 std::size_t csvRows(const fs::path& file) {
@@ -105,6 +166,45 @@ TEST(ReportOutput, PlannedStudyHasReportAndGlb) {
   ASSERT_TRUE(file.doc.contains("animations"));
   const int input = file.doc["animations"][0]["samplers"][0]["input"].get<int>();
   EXPECT_EQ(file.doc["accessors"][input]["count"].get<std::size_t>(), configurations) << "one key per configuration";
+}
+
+// The report and the glTF draw a big scene within output.scene_triangles, at
+// full resolution around the gap; the plan is the one drawn in full.
+TEST(ReportOutput, ABigSceneIsDrawnWithinItsBudget) {
+  const fs::path study = bigSceneStudy();
+  const Folder full = runStudyFile(study, "big_scene_full", {"output.scene_triangles=0"});
+  const Folder small = runStudyFile(study, "big_scene_small", {"output.scene_triangles=8000"});
+  ASSERT_EQ(full.outcome.status, small.outcome.status) << small.outcome.reason;
+  const json full_result = json::parse(readFile(full.dir / "result.json"));
+  const json small_result = json::parse(readFile(small.dir / "result.json"));
+  EXPECT_EQ(withoutTimesAndDrawing(full_result), withoutTimesAndDrawing(small_result)) << "drawing changed the plan";
+
+  const json& drawn_full = full_result["report_scene"];
+  const json& drawn_small = small_result["report_scene"];
+  EXPECT_GT(drawn_full["scene_triangles"].get<std::size_t>(), 80000u);
+  EXPECT_EQ(drawn_full["drawn_triangles"], drawn_full["scene_triangles"]);
+  EXPECT_EQ(drawn_full["cell"].get<double>(), 0.0);
+  EXPECT_EQ(drawn_small["scene_triangles"], drawn_full["scene_triangles"]);
+  EXPECT_LE(drawn_small["drawn_triangles"].get<std::size_t>(), 8000u);
+  EXPECT_GT(drawn_small["cell"].get<double>(), 0.0);
+  EXPECT_EQ(drawn_small["full_resolution_radius"].get<double>(), 150.0);
+
+  // The page's obstacles hold what result.json says was drawn.
+  const auto drawnInPage = [](const json& data) {
+    std::size_t triangles = 0;
+    for (const json& o : data["viewer"]["obstacles"]) triangles += o["indices"].size() / 3;
+    return triangles;
+  };
+  const std::string html = readFile(small.dir / "report.html");
+  expectSelfContainedPage(html);
+  EXPECT_LE(drawnInPage(embeddedData(html)), drawn_small["drawn_triangles"].get<std::size_t>());
+  EXPECT_GT(drawnInPage(embeddedData(readFile(full.dir / "report.html"))), 80000u);
+  // 72,000 triangles fewer: at least 50 bytes each in either file.
+  EXPECT_LT(fs::file_size(small.dir / "report.html") + std::uintmax_t{72000} * 50,
+            fs::file_size(full.dir / "report.html"));
+  EXPECT_LT(fs::file_size(small.dir / "result.glb") + std::uintmax_t{72000} * 50,
+            fs::file_size(full.dir / "result.glb"));
+  for (const auto& e : test::validateGlb(readFile(small.dir / "result.glb"))) ADD_FAILURE() << e;
 }
 
 TEST(ReportOutput, NoPlanStillHasReportAndGlb) {

@@ -160,7 +160,10 @@ TEST(EffectiveStudy, FillsEveryDefaultInContractUnits) {
                                "rpy: [0, 0, 0]"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " not in:\n" << text;
   }
-  EXPECT_EQ(text.find("output:"), std::string::npos) << "no output folder unless one was given";
+  // The output section holds the drawing's defaults, but no folder unless one was given.
+  EXPECT_NE(text.find("scene_triangles: 150000"), std::string::npos) << text;
+  EXPECT_NE(text.find("full_resolution_radius: 150"), std::string::npos) << text;
+  EXPECT_EQ(text.find("dir:"), std::string::npos) << "no output folder unless one was given";
   EXPECT_EQ(text.find("start:"), std::string::npos) << "the start defaults to the initial fingertip, computed later";
 }
 

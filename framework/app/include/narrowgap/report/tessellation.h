@@ -19,6 +19,9 @@ struct SurfaceMesh {
   std::vector<std::uint32_t> indices;  // three per triangle
 };
 
+// Segments around the axis of the scene's round shapes as drawn.
+inline constexpr int kObstacleSegments = 32;
+
 // `segments` around the axis of round shapes (at least 6).
 SurfaceMesh tessellate(const Shape& shape, int segments = 24);
 

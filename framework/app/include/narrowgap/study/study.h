@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -57,6 +58,13 @@ struct MeshSource {
   double scale = 1.0;
 };
 
+// (narrowgap addition) `output.scene_triangles` and `output.full_resolution_radius`:
+// how report.html and result.glb draw the scene (narrowgap/report/display_scene.h).
+struct SceneDisplay {
+  std::int64_t triangles = 150000;           // of the whole scene as drawn; 0: every triangle
+  double full_resolution_radius_mm = 150.0;  // around the gap's centre (p_G without a gap), drawn as it is
+};
+
 struct Study {
   std::string name;
   std::string description;
@@ -69,7 +77,8 @@ struct Study {
   StackSpec stack;
   StudyParameters parameters;
   std::optional<std::filesystem::path> output_dir;  // as written: relative to the current directory
-  InputLimits limits;                               // the study's `limits:` and --set limits.*, over the defaults
+  SceneDisplay display;
+  InputLimits limits;  // the study's `limits:` and --set limits.*, over the defaults
 
   // Where a key was written, by its dotted path ("task.goal",
   // "scene.obstacles.2", list items by 0-based index), or "--set KEY" for a
