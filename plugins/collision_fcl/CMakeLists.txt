@@ -6,6 +6,7 @@ narrowgap_add_plugin(collision_fcl
     src/options.cpp
     src/closest_points.cpp
     src/mesh_obstacle.cpp
+    src/bvh_cache.cpp
     src/obstacle_tree.cpp
     src/fcl_model.cpp
     src/fcl_world.cpp

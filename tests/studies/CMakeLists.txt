@@ -41,13 +41,14 @@ foreach(line IN LISTS expected_lines)
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_verdict.py
         --narrowgap $<TARGET_FILE:narrowgap> --study ${test_set_dir}/${study}.yaml --expected ${expected}
         --out ${PROJECT_BINARY_DIR}/test-out/studies/${study} ${reduced_parameters})
-    set_tests_properties(study.${study} PROPERTIES LABELS studies TIMEOUT 600)
+    set_tests_properties(study.${study} PROPERTIES LABELS studies TIMEOUT 600 ENVIRONMENT "${NARROWGAP_TEST_ENVIRONMENT}")
     if(NARROWGAP_LONG_TESTS)
       add_test(NAME study_long.${study}
         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_verdict.py
           --narrowgap $<TARGET_FILE:narrowgap> --study ${test_set_dir}/${study}.yaml --expected ${expected}
           --out ${PROJECT_BINARY_DIR}/test-out/studies-long/${study})
-      set_tests_properties(study_long.${study} PROPERTIES LABELS long TIMEOUT 1800)
+      set_tests_properties(study_long.${study} PROPERTIES LABELS long TIMEOUT 1800
+        ENVIRONMENT "${NARROWGAP_TEST_ENVIRONMENT}")
     endif()
     math(EXPR count "${count} + 1")
     set(study "")

@@ -6,7 +6,7 @@
 // host is refused as well, an older minor version is accepted. Minor versions
 // only append fields to the request structs a host fills in, or values to the
 // end of a result's enum (1.1: PathRequest::reach_center_W, reach_radius_mm;
-// 1.2: PathStatus::kTimeLimit).
+// 1.2: PathStatus::kTimeLimit, CollisionSetup::threads).
 #pragma once
 
 #define NARROWGAP_API_VERSION_MAJOR 1

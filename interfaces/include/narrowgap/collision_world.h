@@ -114,6 +114,10 @@ class CollisionWorld {
 struct CollisionSetup {
   std::shared_ptr<const SceneGeometry> scene;
   std::shared_ptr<const BodyGeometry> body;
+  // (API 1.2) Threads a backend may use to build its geometry (a big mesh's
+  // bounding-volume tree); 0: as many as the machine has. The study's
+  // parameters.threads.
+  unsigned threads = 0;
 };
 
 }  // namespace narrowgap

@@ -5,9 +5,14 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <map>
+#include <thread>
 
 #include "axis_distances.h"
+#include "bvh_cache.h"
 
 namespace narrowgap::collision_fcl {
 namespace {
@@ -31,6 +36,50 @@ void placeAxisObstacle(const Shape& shape, ObstacleModel& m) {
   const Vec3 reach = m.radius_mm * (Vec3::Ones() - axis.cwiseAbs2()).cwiseMax(0.0).cwiseSqrt();
   m.box_W.min_mm = m.p_W_a.cwiseMin(m.p_W_b) - reach;
   m.box_W.max_mm = m.p_W_a.cwiseMax(m.p_W_b) + reach;
+}
+
+// The scene's distinct meshes built at once, the largest first, on up to
+// `threads` threads (0: the machine's cores): a BVH takes about 5 us a
+// triangle. A failure is rethrown as a serial build would meet it: the
+// first mesh in the scene's order that fails. `disk`: the cache of trees.
+MeshCache buildMeshes(const SceneGeometry& scene, unsigned threads, const BvhCacheSettings& disk) {
+  std::vector<const TriangleMesh*> meshes;
+  MeshCache cache;
+  for (const Obstacle& o : scene.obstacles) {
+    if (o.shape.type == ShapeType::kMesh && o.shape.mesh && cache.emplace(o.shape.mesh.get(), nullptr).second) {
+      meshes.push_back(o.shape.mesh.get());
+    }
+  }
+  std::vector<std::size_t> order(meshes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return meshes[a]->triangles.size() > meshes[b]->triangles.size();
+  });
+  std::vector<std::shared_ptr<const MeshObstacle>> built(meshes.size());
+  std::vector<std::exception_ptr> failures(meshes.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < order.size();) {
+      const std::size_t i = order[k];
+      try {
+        built[i] = loadOrBuildMeshObstacle(*meshes[i], disk);
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    }
+  };
+  const unsigned cores = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  const auto workers = static_cast<unsigned>(std::min<std::size_t>(cores, meshes.size()));
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+  }
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    if (failures[i]) std::rethrow_exception(failures[i]);
+    cache[meshes[i]] = built[i];
+  }
+  return cache;
 }
 
 void placeMeshObstacle(const Shape& shape, MeshCache& meshes, ObstacleModel& m) {
@@ -116,7 +165,9 @@ std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const 
   auto model = std::make_shared<WorldModel>();
   model->broadphase = options.broadphase;
   model->solid_meshes = options.solid_meshes;
-  MeshCache meshes;
+  const BvhCacheSettings cache =
+      bvhCacheSettings(options.bvh_cache, static_cast<std::size_t>(options.bvh_cache_min_triangles));
+  MeshCache meshes = buildMeshes(*setup.scene, setup.threads, cache);
   std::vector<Aabb> boxes;
   for (const Obstacle& obstacle : setup.scene->obstacles) {
     model->obstacles.push_back(obstacleModel(obstacle, meshes));

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace narrowgap::collision_fcl {
 namespace {
@@ -90,23 +89,24 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
   model_->computeLocalAABB();
 
   // Topology: closed when every edge has two triangles, oriented when they
-  // run along it in opposite directions.
-  std::unordered_map<std::uint64_t, std::vector<int>> edge_triangles;  // triangle * 3 + local edge
-  edge_triangles.reserve(triangles_.size() * 2);
+  // run along it in opposite directions. The edges' uses (triangle * 3 +
+  // local edge) sorted by edge: a run of two per edge when closed.
+  std::vector<std::pair<std::uint64_t, int>> edge_uses;
+  edge_uses.reserve(triangles_.size() * 3);
   for (int i = 0; i < triangleCount(); ++i) {
     for (int k = 0; k < 3; ++k)
-      edge_triangles[edgeKey(triangles_[i][k], triangles_[i][(k + 1) % 3])].push_back(3 * i + k);
+      edge_uses.emplace_back(edgeKey(triangles_[i][k], triangles_[i][(k + 1) % 3]), 3 * i + k);
   }
-  closed_ = true;
-  oriented_ = true;
-  for (const auto& [key, uses] : edge_triangles) {
-    if (uses.size() != 2) {
-      closed_ = oriented_ = false;
-      break;
-    }
-    const auto& t0 = triangles_[uses[0] / 3];
-    const auto& t1 = triangles_[uses[1] / 3];
-    if (t0[uses[0] % 3] == t1[uses[1] % 3]) oriented_ = false;  // both run from the same vertex
+  std::sort(edge_uses.begin(), edge_uses.end());
+  closed_ = edge_uses.size() % 2 == 0;
+  for (std::size_t e = 0; closed_ && e < edge_uses.size(); e += 2) {
+    closed_ = edge_uses[e].first == edge_uses[e + 1].first &&
+              (e + 2 == edge_uses.size() || edge_uses[e + 2].first != edge_uses[e].first);
+  }
+  oriented_ = closed_;
+  for (std::size_t e = 0; oriented_ && e < edge_uses.size(); e += 2) {
+    const int u0 = edge_uses[e].second, u1 = edge_uses[e + 1].second;
+    if (triangles_[u0 / 3][u0 % 3] == triangles_[u1 / 3][u1 % 3]) oriented_ = false;  // both run from the same vertex
   }
 
   face_normals_.resize(triangles_.size());
@@ -134,9 +134,11 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
       }
     }
     edge_normals_.resize(triangles_.size());
-    for (const auto& [key, uses] : edge_triangles) {
-      const Vec3 n = face_normals_[uses[0] / 3] + face_normals_[uses[1] / 3];
-      for (int u : uses) edge_normals_[u / 3][u % 3] = n;
+    for (std::size_t e = 0; e < edge_uses.size(); e += 2) {
+      const int u0 = edge_uses[e].second, u1 = edge_uses[e + 1].second;
+      const Vec3 n = face_normals_[u0 / 3] + face_normals_[u1 / 3];
+      edge_normals_[u0 / 3][u0 % 3] = n;
+      edge_normals_[u1 / 3][u1 % 3] = n;
     }
   }
 }
@@ -176,7 +178,7 @@ void MeshObstacle::traverse(const Vec3& a, const Vec3& b, double& limit, const V
 }
 
 double MeshObstacle::lowerBound(int node, const Vec3& a, const fcl::RSSd* segment) const {
-  const fcl::RSSd& rss = model_->getBV(node).bv.rss;
+  const fcl::RSSd& rss = model_->getBV(node).bv;
   return segment ? rss.distance(*segment) : pointRssDistance(a, rss);
 }
 

@@ -1,5 +1,7 @@
-// A triangle mesh obstacle: FCL's BVHModel<OBBRSS> for the geometry and the
-// bounding-volume tree, traversed here with exact point and segment to
+// A triangle mesh obstacle: FCL's BVHModel<RSS> for the geometry and the
+// bounding-volume tree (rectangle swept spheres: the bound our traversals and
+// FCL's mesh-versus-box queries use; OBBRSS would add an OBB of 120 bytes
+// per node that nothing reads), traversed here with exact point and segment to
 // triangle closed forms (FCL's own shape-versus-mesh distance runs GJK per
 // triangle, 5-15x slower, and has no true penetration depth).
 //
@@ -17,7 +19,7 @@
 #pragma once
 
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/math/bv/RSS.h>
 
 #include <array>
 #include <limits>
@@ -30,7 +32,7 @@
 
 namespace narrowgap::collision_fcl {
 
-using MeshModel = fcl::BVHModel<fcl::OBBRSSd>;
+using MeshModel = fcl::BVHModel<fcl::RSSd>;
 
 // The nearest surface point of a query point or segment.
 struct MeshNearest {
@@ -94,6 +96,9 @@ class MeshObstacle {
   const std::vector<Vec3>& vertices() const { return vertices_; }
 
  private:
+  friend class MeshObstacleFile;  // the on-disk cache (bvh_cache.h) reads and fills every member
+  MeshObstacle() = default;
+
   // The axis distance from the deepest of points known to be inside.
   void deepestInside(std::span<const Vec3> candidates, AxisDistance* out) const;
   // The axis distance of a point on the surface.

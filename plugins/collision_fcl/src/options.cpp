@@ -2,10 +2,13 @@
 
 namespace narrowgap::collision_fcl {
 
+void Options::validate() const { rangedOptions(*this, OptionRangeCheck{}); }
+
 Options parseOptions(const PluginOptions& options) {
   Options o;
   o.read(options);
-  o.validate();
+  o.bvh_cache = options.get<bool>("bvh_cache", o.bvh_cache);
+  rangedOptions(o, options.rangedReader());
   options.rejectUnknown();
   return o;
 }

@@ -4,6 +4,7 @@ narrowgap_add_test(collision_fcl_test
   SOURCES
     fcl_conformance_test.cpp
     fcl_backend_test.cpp
+    fcl_cache_test.cpp
   LIBRARIES collision_backend_cases
   LABELS plugin collision)
 target_compile_definitions(collision_fcl_test PRIVATE

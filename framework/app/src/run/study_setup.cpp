@@ -148,7 +148,8 @@ PreparedStudy prepareStudy(const Study& study, const PluginRegistry& registry) {
   scene->workspace = studyWorkspace(study, model, prepared.q_standing);
   prepared.scene = scene;
 
-  CollisionSetup collision_setup{prepared.scene, std::shared_ptr<const BodyGeometry>(prepared.model, &model.body)};
+  CollisionSetup collision_setup{prepared.scene, std::shared_ptr<const BodyGeometry>(prepared.model, &model.body),
+                                 static_cast<unsigned>(std::max(0, study.parameters.threads))};
   prepared.backends.collision =
       registry.createCollision(study.stack.collision.plugin, collision_setup, study.stack.collision.options);
   prepared.backends.ik = registry.createIk(study.stack.ik.plugin, IkSetup{prepared.model}, study.stack.ik.options);

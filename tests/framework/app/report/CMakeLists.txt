@@ -24,7 +24,8 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py
       --narrowgap $<TARGET_FILE:narrowgap> --source ${PROJECT_SOURCE_DIR}
       --out ${PROJECT_BINARY_DIR}/test-out/report-browser)
-  set_tests_properties(report_browser_test PROPERTIES SKIP_RETURN_CODE 77 LABELS integration TIMEOUT 900)
+  set_tests_properties(report_browser_test PROPERTIES SKIP_RETURN_CODE 77 LABELS integration TIMEOUT 900
+    ENVIRONMENT "${NARROWGAP_TEST_ENVIRONMENT}")
 endif()
 
 narrowgap_add_test(report_output_test

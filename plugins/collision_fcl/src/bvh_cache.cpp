@@ -1,0 +1,360 @@
+#include "bvh_cache.h"
+
+#include <fcl/config.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <system_error>
+#include <type_traits>
+#include <vector>
+
+namespace narrowgap::collision_fcl {
+struct BvhAccess {};
+}  // namespace narrowgap::collision_fcl
+
+// FCL keeps a tree's nodes private; its one friend is this template, whose
+// specialisation for our tag type reads and fills them (FCL 0.7's layout:
+// the key holds FCL's version, so another FCL never reads these files).
+template <>
+struct fcl::MakeParentRelativeRecurseImpl<double, narrowgap::collision_fcl::BvhAccess> {
+  using Model = fcl::BVHModel<fcl::RSSd>;
+  static int nodeCount(const Model& m) { return m.num_bvs; }
+  static const fcl::BVNode<fcl::RSSd>* nodes(const Model& m) { return m.bvs; }
+  static const unsigned* primitives(const Model& m) { return m.primitive_indices; }
+  // A processed model of nv vertices, nt triangles and nb nodes, its arrays
+  // allocated as endModel() allocates them, for the caller to fill.
+  static void allocate(Model& m, int nv, int nt, int nb) {
+    m.vertices = new fcl::Vector3d[nv];
+    m.tri_indices = new fcl::Triangle[nt];
+    m.bvs = new fcl::BVNode<fcl::RSSd>[2 * nt - 1];
+    m.primitive_indices = new unsigned[2 * nt - 1];
+    m.num_vertices = m.num_vertices_allocated = nv;
+    m.num_tris = m.num_tris_allocated = nt;
+    m.num_bvs_allocated = 2 * nt - 1;
+    m.num_bvs = nb;
+    m.num_vertex_updated = 0;
+    m.build_state = fcl::BVH_BUILD_STATE_PROCESSED;
+  }
+  static fcl::BVNode<fcl::RSSd>* nodes(Model& m) { return m.bvs; }
+  static unsigned* primitives(Model& m) { return m.primitive_indices; }
+};
+
+namespace narrowgap::collision_fcl {
+
+using Access = fcl::MakeParentRelativeRecurseImpl<double, BvhAccess>;
+
+// What a cache file holds, in order, each as raw native values:
+//   header; vertices (nv x 3 double); triangles (nt x 3 int32);
+//   face normals (nt x 3); vertex normals (nv x 3, when oriented);
+//   edge normals (nt x 9, when oriented); nodes (nb x (15 double, 3 int32));
+//   primitive order (nt x uint32); checksum (uint64) of everything before it.
+class MeshObstacleFile {
+ public:
+  // The obstacle the file holds, or null when it holds no valid one of `mesh`.
+  static std::shared_ptr<const MeshObstacle> read(const std::filesystem::path& file, const TriangleMesh& mesh,
+                                                  std::uint64_t key);
+  static void write(const std::filesystem::path& file, const MeshObstacle& obstacle, std::uint64_t key);
+
+ private:
+  static bool fill(const std::filesystem::path& file, const TriangleMesh& mesh, std::uint64_t key, MeshObstacle* out);
+};
+
+namespace {
+
+constexpr char kMagic[8] = {'N', 'G', 'F', 'C', 'L', 'B', 'V', 'H'};
+constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kByteOrder = 0x01020304;
+constexpr std::size_t kNodeBytes = 15 * sizeof(double) + 3 * sizeof(std::int32_t);
+
+struct Header {
+  char magic[8];
+  std::uint32_t format;
+  std::uint32_t byte_order;
+  std::uint64_t key;
+  std::uint64_t vertices, triangles, nodes;
+  std::uint8_t closed, oriented, padding[6];
+  double box_min[3], box_max[3];
+};
+static_assert(std::is_trivially_copyable_v<Header>);
+
+// 64-bit FNV-1a over 8-byte words (and the tail bytes): a key and a checksum,
+// not a defence against a crafted file (a file only ever comes from us).
+class Hash {
+ public:
+  void add(const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    std::size_t i = 0;
+    for (; i + 8 <= bytes; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      h_ = (h_ ^ w) * 0x100000001B3ULL;
+      h_ ^= h_ >> 29;
+    }
+    for (; i < bytes; ++i) h_ = (h_ ^ p[i]) * 0x100000001B3ULL;
+  }
+  template <typename T>
+  void addVector(const std::vector<T>& v) {
+    add(v.data(), v.size() * sizeof(T));
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xCBF29CE484222325ULL;
+};
+
+std::uint64_t meshKey(const TriangleMesh& mesh) {
+  Hash h;
+  const std::string version = std::string("narrowgap fcl bvh ") + std::to_string(kFormat) + " fcl " + FCL_VERSION +
+                              " node " + std::to_string(sizeof(fcl::BVNode<fcl::RSSd>));
+  h.add(version.data(), version.size());
+  const std::uint64_t counts[2] = {mesh.vertices_mm.size(), mesh.triangles.size()};
+  h.add(counts, sizeof(counts));
+  h.addVector(mesh.vertices_mm);
+  h.addVector(mesh.triangles);
+  return h.value();
+}
+
+std::string hex(std::uint64_t v) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, v >>= 4) s[i] = kDigits[v & 0xF];
+  return s;
+}
+
+// Reads and writes through one checksum.
+class Reader {
+ public:
+  explicit Reader(std::ifstream& in) : in_(in) {}
+  template <typename T>
+  bool get(T* data, std::size_t count) {
+    const std::size_t bytes = count * sizeof(T);
+    if (!in_.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(bytes))) return false;
+    hash_.add(data, bytes);
+    return true;
+  }
+  std::uint64_t checksum() const { return hash_.value(); }
+
+ private:
+  std::ifstream& in_;
+  Hash hash_;
+};
+
+class Writer {
+ public:
+  explicit Writer(std::ofstream& out) : out_(out) {}
+  template <typename T>
+  void put(const T* data, std::size_t count) {
+    const std::size_t bytes = count * sizeof(T);
+    out_.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+    hash_.add(data, bytes);
+  }
+  std::uint64_t checksum() const { return hash_.value(); }
+
+ private:
+  std::ofstream& out_;
+  Hash hash_;
+};
+
+void packNode(const fcl::BVNode<fcl::RSSd>& n, double d[15], std::int32_t k[3]) {
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) d[3 * c + r] = n.bv.axis(r, c);
+  for (int i = 0; i < 3; ++i) d[9 + i] = n.bv.To[i];
+  d[12] = n.bv.l[0];
+  d[13] = n.bv.l[1];
+  d[14] = n.bv.r;
+  k[0] = n.first_child;
+  k[1] = n.first_primitive;
+  k[2] = n.num_primitives;
+}
+
+void unpackNode(const double d[15], const std::int32_t k[3], fcl::BVNode<fcl::RSSd>& n) {
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) n.bv.axis(r, c) = d[3 * c + r];
+  for (int i = 0; i < 3; ++i) n.bv.To[i] = d[9 + i];
+  n.bv.l[0] = d[12];
+  n.bv.l[1] = d[13];
+  n.bv.r = d[14];
+  n.first_child = k[0];
+  n.first_primitive = k[1];
+  n.num_primitives = k[2];
+}
+
+std::uintmax_t expectedSize(const Header& h) {
+  const std::uintmax_t nv = h.vertices, nt = h.triangles;
+  std::uintmax_t size = sizeof(Header) + nv * sizeof(Vec3) + nt * sizeof(Eigen::Vector3i) + nt * sizeof(Vec3);
+  if (h.oriented) size += nv * sizeof(Vec3) + nt * 3 * sizeof(Vec3);
+  return size + h.nodes * kNodeBytes + nt * sizeof(std::uint32_t) + sizeof(std::uint64_t);
+}
+
+// A tree's node links must stay inside the arrays, or a query would read
+// past them: an inner node's two children (first_child, first_child + 1), a
+// leaf's triangle (first_child = -(triangle + 1)), every node's primitives.
+bool nodesInRange(const fcl::BVNode<fcl::RSSd>* nodes, int nb, int nt) {
+  for (int i = 0; i < nb; ++i) {
+    const auto& n = nodes[i];
+    if (n.first_primitive < 0 || n.num_primitives < 1 || n.first_primitive > nt - n.num_primitives) return false;
+    if (n.first_child < 0 ? -(n.first_child + 1) >= nt : (n.first_child < 1 || n.first_child + 1 >= nb)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::shared_ptr<const MeshObstacle> MeshObstacleFile::read(const std::filesystem::path& file, const TriangleMesh& mesh,
+                                                           std::uint64_t key) {
+  std::shared_ptr<MeshObstacle> out(new MeshObstacle());
+  if (!fill(file, mesh, key, out.get())) return nullptr;
+  return out;
+}
+
+bool MeshObstacleFile::fill(const std::filesystem::path& file, const TriangleMesh& mesh, std::uint64_t key,
+                            MeshObstacle* out) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) return false;
+  std::ifstream in(file, std::ios::binary);
+  Header h{};
+  Reader r(in);
+  if (!in || !r.get(&h, 1)) return false;
+  const std::size_t nv = mesh.vertices_mm.size(), nt = mesh.triangles.size();
+  if (std::memcmp(h.magic, kMagic, 8) != 0 || h.format != kFormat || h.byte_order != kByteOrder || h.key != key ||
+      h.vertices != nv || h.triangles != nt || h.nodes < 1 || h.nodes > 2 * nt - 1 || h.closed > 1 ||
+      h.oriented > h.closed || size != expectedSize(h)) {
+    return false;
+  }
+  out->vertices_.resize(nv);
+  out->triangles_.resize(nt);
+  out->face_normals_.resize(nt);
+  if (!r.get(out->vertices_.data(), nv) || !r.get(out->triangles_.data(), nt)) return false;
+  // The key is a hash: the mesh itself must be the one stored.
+  if (out->vertices_ != mesh.vertices_mm || out->triangles_ != mesh.triangles) return false;
+  if (!r.get(out->face_normals_.data(), nt)) return false;
+  if (h.oriented) {
+    out->vertex_normals_.resize(nv);
+    out->edge_normals_.resize(nt);
+    if (!r.get(out->vertex_normals_.data(), nv) || !r.get(out->edge_normals_.data(), nt)) return false;
+  }
+  auto model = std::make_shared<MeshModel>();
+  const int nb = static_cast<int>(h.nodes);
+  Access::allocate(*model, static_cast<int>(nv), static_cast<int>(nt), nb);
+  for (int i = 0; i < nb; ++i) {
+    double d[15];
+    std::int32_t k[3];
+    if (!r.get(d, 15) || !r.get(k, 3)) return false;
+    unpackNode(d, k, Access::nodes(*model)[i]);
+  }
+  if (!r.get(Access::primitives(*model), nt)) return false;
+  const std::uint64_t checksum = r.checksum();
+  std::uint64_t stored = 0;
+  if (!in.read(reinterpret_cast<char*>(&stored), sizeof(stored)) || stored != checksum) return false;
+  if (!nodesInRange(Access::nodes(*model), nb, static_cast<int>(nt))) return false;
+  for (std::size_t i = 0; i < nt; ++i) {
+    if (Access::primitives(*model)[i] >= nt) return false;
+  }
+  for (std::size_t i = 0; i < nv; ++i) model->vertices[i] = out->vertices_[i];
+  for (std::size_t i = 0; i < nt; ++i) {
+    const auto& t = out->triangles_[i];
+    model->tri_indices[i].set(t[0], t[1], t[2]);
+  }
+  model->computeLocalAABB();
+  out->model_ = std::move(model);
+  out->closed_ = h.closed != 0;
+  out->oriented_ = h.oriented != 0;
+  out->box_min_ = Vec3(h.box_min[0], h.box_min[1], h.box_min[2]);
+  out->box_max_ = Vec3(h.box_max[0], h.box_max[1], h.box_max[2]);
+  return true;
+}
+
+void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstacle& o, std::uint64_t key) {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  if (ec) return;
+  std::random_device device;
+  const std::filesystem::path scratch =
+      file.parent_path() / (file.filename().string() + "." + std::to_string(::getpid()) + "." + hex(device()) + ".tmp");
+  {
+    std::ofstream out(scratch, std::ios::binary | std::ios::trunc);
+    if (!out) return;
+    Header h{};
+    std::memcpy(h.magic, kMagic, 8);
+    h.format = kFormat;
+    h.byte_order = kByteOrder;
+    h.key = key;
+    h.vertices = o.vertices_.size();
+    h.triangles = o.triangles_.size();
+    h.nodes = static_cast<std::uint64_t>(Access::nodeCount(*o.model_));
+    h.closed = o.closed_ ? 1 : 0;
+    h.oriented = o.oriented_ ? 1 : 0;
+    for (int i = 0; i < 3; ++i) {
+      h.box_min[i] = o.box_min_[i];
+      h.box_max[i] = o.box_max_[i];
+    }
+    Writer w(out);
+    w.put(&h, 1);
+    w.put(o.vertices_.data(), o.vertices_.size());
+    w.put(o.triangles_.data(), o.triangles_.size());
+    w.put(o.face_normals_.data(), o.face_normals_.size());
+    if (o.oriented_) {
+      w.put(o.vertex_normals_.data(), o.vertex_normals_.size());
+      w.put(o.edge_normals_.data(), o.edge_normals_.size());
+    }
+    const fcl::BVNode<fcl::RSSd>* nodes = Access::nodes(*o.model_);
+    for (std::uint64_t i = 0; i < h.nodes; ++i) {
+      double d[15];
+      std::int32_t k[3];
+      packNode(nodes[i], d, k);
+      w.put(d, 15);
+      w.put(k, 3);
+    }
+    w.put(Access::primitives(*o.model_), o.triangles_.size());
+    const std::uint64_t checksum = w.checksum();
+    out.write(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
+    out.close();
+    if (!out) {
+      std::filesystem::remove(scratch, ec);
+      return;
+    }
+  }
+  std::filesystem::rename(scratch, file, ec);
+  if (ec) std::filesystem::remove(scratch, ec);
+}
+
+BvhCacheSettings bvhCacheSettings(bool enabled, std::size_t min_triangles) {
+  BvhCacheSettings s;
+  s.min_triangles = min_triangles;
+  if (!enabled) return s;
+  const char* cache = std::getenv("NARROWGAP_CACHE");
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  if (cache && *cache) {
+    if (std::string(cache) == "off") return s;
+    s.folder = cache;
+  } else if (xdg && *xdg) {
+    s.folder = std::filesystem::path(xdg) / "narrowgap";
+  } else if (home && *home) {
+    s.folder = std::filesystem::path(home) / ".cache" / "narrowgap";
+  } else {
+    return s;
+  }
+  s.enabled = true;
+  return s;
+}
+
+std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& mesh, const BvhCacheSettings& cache) {
+  if (!cache.enabled || mesh.triangles.size() < std::max<std::size_t>(cache.min_triangles, 1)) {
+    return std::make_shared<const MeshObstacle>(mesh);
+  }
+  const std::uint64_t key = meshKey(mesh);
+  const std::filesystem::path file = cache.folder / (hex(key) + ".fcl-bvh");
+  if (auto cached = MeshObstacleFile::read(file, mesh, key)) return cached;
+  auto built = std::make_shared<const MeshObstacle>(mesh);
+  MeshObstacleFile::write(file, *built, key);
+  return built;
+}
+
+}  // namespace narrowgap::collision_fcl

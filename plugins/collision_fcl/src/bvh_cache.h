@@ -1,0 +1,43 @@
+// The meshes' bounding-volume trees cached on disk, so that the second run of
+// a big scene loads in a fraction of the build time (FCL builds a tree at
+// about 3 us a triangle; reading one back is a copy).
+//
+// A cache file holds everything a MeshObstacle derives from its mesh: the
+// vertices and triangles, FCL's tree (its nodes and primitive order), the
+// normals and the topology flags. It is named by a 64-bit hash of the mesh's
+// vertices and triangles (after the study's scale, so scale is in the key),
+// this file format's version, FCL's version and the node layout; a file
+// holds that key, its counts and a checksum of its contents, and one that
+// does not match in every respect is built again and written over. Files are
+// written to a temporary name in the folder and renamed into place, so
+// concurrent runs never read half a file.
+//
+// The folder: $NARROWGAP_CACHE if set ("off" turns the cache off), else
+// $XDG_CACHE_HOME/narrowgap, else $HOME/.cache/narrowgap. narrowgap writes
+// only `<key>.fcl-bvh` files there (and their temporaries) and deletes
+// nothing; a folder that cannot be written means no caching, never an error.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+
+#include "mesh_obstacle.h"
+
+namespace narrowgap::collision_fcl {
+
+struct BvhCacheSettings {
+  bool enabled = false;
+  std::size_t min_triangles = 0;  // smaller meshes build faster than they read
+  std::filesystem::path folder;
+};
+
+// The folder from the environment as above; disabled when `enabled` is false,
+// NARROWGAP_CACHE is "off", or no folder can be named.
+BvhCacheSettings bvhCacheSettings(bool enabled, std::size_t min_triangles);
+
+// The mesh's obstacle from the cache when a valid file holds it, else built
+// (and written to the cache when enabled and the mesh is big enough).
+std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& mesh, const BvhCacheSettings& cache);
+
+}  // namespace narrowgap::collision_fcl
