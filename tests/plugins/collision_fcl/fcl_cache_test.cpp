@@ -100,6 +100,12 @@ TEST(FclBvhCache, ASecondWorldReadsTheFileAndAnswersAlike) {
   const std::string bytes = bytesOf(files[0]);
   const std::vector<double> read = answers(*makeWorld(kPlugin, scene, body, cacheEverything()));
   EXPECT_EQ(read, built);
+  // A box body goes through FCL's own box-versus-mesh queries on the tree read back.
+  auto box = bodyOf({Shape::box(Vector3d(30, 20, 10))});
+  const std::vector<double> box_read = answers(*makeWorld(kPlugin, scene, box, cacheEverything()));
+  PluginOptions off = cacheEverything();
+  off.set("bvh_cache", "false");
+  EXPECT_EQ(box_read, answers(*makeWorld(kPlugin, scene, box, off)));
   EXPECT_EQ(fs::last_write_time(files[0]), written) << "a valid file is read, not written again";
   EXPECT_EQ(bytesOf(files[0]), bytes);
   EXPECT_EQ(cache.files().size(), 1u) << "no temporary left";
