@@ -41,6 +41,9 @@ import time
 
 from common import ROOT, machine, narrowgap_binary
 
+sys.path.insert(0, os.path.join(ROOT, "configs", "scenes", "tools"))
+from check_scene import rpy_matrix  # noqa: E402  (the scene checker's rotation, as framework/model's rpy.cpp)
+
 try:
     import yaml
 except ImportError:  # pragma: no cover
@@ -55,19 +58,10 @@ SECTION = "## Big scenes"
 
 # --- geometry ------------------------------------------------------------------------------------------
 
-def rotation_rpy_deg(rpy):
-    """R = Rz(yaw) * Ry(pitch) * Rx(roll), as framework/model/src/scene/rpy.cpp."""
-    r, p, y = (math.radians(a) for a in rpy)
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    return ((cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr),
-            (sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr),
-            (-sp, cp * sr, cp * cr))
-
-
 def transform(vertices, pose):
     pose = pose or {}
     t = pose.get("position", [0, 0, 0])
-    R = rotation_rpy_deg(pose.get("rpy", [0, 0, 0]))
+    R = rpy_matrix(pose.get("rpy", [0, 0, 0]))  # R = Rz(yaw) Ry(pitch) Rx(roll), as rpy.cpp
     return [tuple(R[i][0] * x + R[i][1] * y + R[i][2] * z + t[i] for i in range(3)) for x, y, z in vertices]
 
 
