@@ -467,7 +467,9 @@ def section(rows, references, args, command, exe):
            "(trajectory.csv, result.json, the report's clearances). Peak is the maximum resident set size from "
            "`/usr/bin/time -v`; MB are 10^6 bytes. The fcl rows run with an empty cache of mesh trees "
            "(`NARROWGAP_CACHE`, docs/collision_fcl.md): each builds its trees and writes them for the next run; "
-           "the rows marked warm cache read the files a run before them wrote.",
+           "the rows marked warm cache read the files a run before them wrote. Transparent huge pages: "
+           f"{huge_pages()} (narrowgap asks glibc for them where the kernel gives them on request; "
+           "`NARROWGAP_HUGEPAGES=0` turns that off, README \"Performance\").",
            ""]
     out += table(rows)
     out += ["", "Stages (`result.json`'s `timing`, medians, s):", ""]
@@ -483,6 +485,15 @@ def section(rows, references, args, command, exe):
     out += ["", "Read from the table:", ""]
     out += interpretation(rows)
     return wrap(out)
+
+
+def huge_pages():
+    """The kernel's transparent huge page policy, as /sys shows it ("always [madvise] never")."""
+    try:
+        with open("/sys/kernel/mm/transparent_hugepage/enabled") as f:
+            return f"`{f.read().strip()}`"
+    except OSError:
+        return "unknown"
 
 
 def wrap(lines, width=78):

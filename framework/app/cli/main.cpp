@@ -5,14 +5,47 @@
 // SIGINT/SIGTERM.
 #include <unistd.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <exception>
+#include <fstream>
 #include <iostream>
+#include <string>
 
 #include "commands.h"
 #include "narrowgap/error.h"
 #include "narrowgap/interrupt.h"
 
+namespace {
+
+// A big scene's trees and meshes take hundreds of MB, and first touching them
+// page by page is a good share of its setup (measured at a million
+// triangles: 1.42 s of setup, 0.88 s with huge pages). glibc gives its large
+// allocations transparent huge pages with GLIBC_TUNABLES=glibc.malloc.hugetlb=1,
+// a setting it reads only at start: narrowgap sets it and executes itself
+// again once, where the kernel gives huge pages on request ("[madvise]"), and
+// not when GLIBC_TUNABLES is already set (the user's own, or after the
+// re-execution), NARROWGAP_HUGEPAGES=0 asks it not to, or a tool that
+// preloads itself (valgrind, heaptrack) or a sanitizer is watching.
+void reexecWithHugePages(char** argv) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  (void)argv;
+#else
+  if (std::getenv("GLIBC_TUNABLES") != nullptr || std::getenv("LD_PRELOAD") != nullptr) return;
+  if (const char* off = std::getenv("NARROWGAP_HUGEPAGES"); off != nullptr && std::strcmp(off, "0") == 0) return;
+  std::ifstream policy("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  if (!std::getline(policy, line) || line.find("[madvise]") == std::string::npos) return;
+  if (::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+  ::unsetenv("GLIBC_TUNABLES");  // no re-execution: go on as we are
+#endif
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  reexecWithHugePages(argv);
   using namespace narrowgap::cli;
   // Once main() returns the process ends by itself: the interrupt watchdog stands down.
   struct Disarm {
