@@ -78,3 +78,5 @@ parameters:
 
 output:
   dir: out/full_study
+  scene_triangles: 50000
+  full_resolution_radius: 80

@@ -90,6 +90,8 @@ void expectSameStudy(const Study& a, const Study& b) {
   EXPECT_EQ(p.threads, q.threads);
   EXPECT_EQ(p.top_n, q.top_n);
   EXPECT_EQ(a.output_dir, b.output_dir);
+  EXPECT_EQ(a.display.triangles, b.display.triangles);
+  EXPECT_EQ(a.display.full_resolution_radius_mm, b.display.full_resolution_radius_mm);
 }
 
 // Writes the effective study in a folder elsewhere (as next to results) and reads it back.

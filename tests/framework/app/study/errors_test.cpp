@@ -38,7 +38,7 @@ TEST_P(BadStudy, NamesFileLineAndKey) {
   expectError(loadError(file), file.string(), c.line, c.key, c.message);
 }
 
-BadCase appended(std::string name, std::string tail, int line, std::string key, std::string message) {
+BadCase appended(std::string name, const std::string& tail, int line, std::string key, std::string message) {
   return {std::move(name), kBase + tail, line, std::move(key), std::move(message)};
 }
 
@@ -108,6 +108,12 @@ const BadCase kWrongTypes[] = {
              "expected a map of option -> value"),
     appended("description_map", "description: {a: 1}\n", 7, "description", "expected a string, got a map"),
     appended("output_dir_empty", "output:\n  dir: \"\"\n", 8, "output.dir", "expected a folder, got \"\""),
+    appended("output_scene_triangles_negative", "output:\n  scene_triangles: -1\n", 8, "output.scene_triangles",
+             "got -1"),
+    appended("output_scene_triangles_words", "output:\n  scene_triangles: many\n", 8, "output.scene_triangles",
+             "got many"),
+    appended("output_full_resolution_radius_negative", "output:\n  full_resolution_radius: -5\n", 8,
+             "output.full_resolution_radius", "got -5"),
     {"study_name_path", "study: a/b\n" + kBase.substr(kBase.find('\n') + 1), 1, "study", "expected a name without /"},
     {"root_list", "- a\n- b\n", 1, "", "expected a study (a map with keys study, scene, task, ...), got a list of 2"},
     {"root_scalar", "just words\n", 1, "", "got just words"},

@@ -102,6 +102,8 @@ TEST(LoadStudy, ReadsEveryKey) {
   EXPECT_EQ(p.threads, 1);
   EXPECT_EQ(p.top_n, 2);
 
+  EXPECT_EQ(s.display.triangles, 50000);
+  EXPECT_EQ(s.display.full_resolution_radius_mm, 80.0);
   ASSERT_TRUE(s.output_dir.has_value());
   EXPECT_EQ(*s.output_dir, std::filesystem::path("out/full_study"))
       << "relative to the current folder, kept as written";
