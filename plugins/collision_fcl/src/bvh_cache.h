@@ -1,6 +1,6 @@
 // The meshes' bounding-volume trees cached on disk, so that the second run of
 // a big scene loads in a fraction of the build time (FCL builds a tree at
-// about 4 us a triangle; reading one back is a copy).
+// about 2.5 us a triangle; reading one back is a copy).
 //
 // A cache file holds everything a MeshObstacle derives from its mesh: the
 // vertices and triangles, FCL's tree (its nodes and primitive order), the
