@@ -25,7 +25,12 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 
 const char* sideName(Side side) { return side == Side::kRight ? "right" : "left"; }
 
-constexpr double kSpherePathGuardS = 30.0;
+// The sphere path's wall-clock guard. The planners stop on budgets of
+// iterations; this only ends a runaway search. It was 30 s, and ode at 89,000
+// triangles on a loaded machine met it (in the clearance smoothing, after 31 s,
+// where the same run took 1.4 s idle): no verdict where the budgets would have
+// given one.
+constexpr double kSpherePathGuardS = 300.0;
 
 std::string mmText(double value) {
   std::ostringstream s;
@@ -190,7 +195,7 @@ void runHand(const Study& study, PreparedStudy& prepared, const RunSettings& set
   const bool solved = path.solved();
   record.sphere_paths[side] = path;
   if (path.status == PathStatus::kTimeLimit) {
-    reasons.push_back(std::string("no verdict for the ") + sideName(side) +
+    reasons.push_back(std::string(sideName(side)) +
                       " hand: the sphere path from its fingertip to p_G was cut by the planner's time limit, which "
                       "says nothing about the gap (" +
                       path.message + ")");
