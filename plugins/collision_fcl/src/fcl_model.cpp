@@ -82,9 +82,9 @@ MeshCache buildMeshes(const SceneGeometry& scene, unsigned threads, const BvhCac
   return cache;
 }
 
-void placeMeshObstacle(const Shape& shape, MeshCache& meshes, ObstacleModel& m) {
-  auto& shared = meshes[shape.mesh.get()];
-  if (!shared) shared = std::make_shared<MeshObstacle>(*shape.mesh);
+// `meshes` holds every mesh of the scene (buildMeshes).
+void placeMeshObstacle(const Shape& shape, const MeshCache& meshes, ObstacleModel& m) {
+  const std::shared_ptr<const MeshObstacle>& shared = meshes.at(shape.mesh.get());
   m.mesh = shared;
   m.geometry = shared->model();
   m.box_W.min_mm = m.box_W.max_mm = m.X_WO * shape.mesh->vertices_mm.front();
@@ -95,7 +95,7 @@ void placeMeshObstacle(const Shape& shape, MeshCache& meshes, ObstacleModel& m) 
   }
 }
 
-ObstacleModel obstacleModel(const Obstacle& obstacle, MeshCache& meshes) {
+ObstacleModel obstacleModel(const Obstacle& obstacle, const MeshCache& meshes) {
   const Shape& shape = obstacle.shape;
   ObstacleModel m;
   m.type = shape.type;
@@ -167,7 +167,7 @@ std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const 
   model->solid_meshes = options.solid_meshes;
   const BvhCacheSettings cache =
       bvhCacheSettings(options.bvh_cache, static_cast<std::size_t>(options.bvh_cache_min_triangles));
-  MeshCache meshes = buildMeshes(*setup.scene, setup.threads, cache);
+  const MeshCache meshes = buildMeshes(*setup.scene, setup.threads, cache);
   std::vector<Aabb> boxes;
   for (const Obstacle& obstacle : setup.scene->obstacles) {
     model->obstacles.push_back(obstacleModel(obstacle, meshes));
