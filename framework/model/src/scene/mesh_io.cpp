@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <numeric>
 #include <stdexcept>
 
 #include "mesh_readers.h"
@@ -57,27 +56,45 @@ std::uint64_t checkReadable(const std::filesystem::path& file, const std::string
   return size;
 }
 
+std::uint64_t mix(std::uint64_t x) {  // splitmix64's finaliser
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t positionHash(const Eigen::Vector3d& p) {
+  std::uint64_t h = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double c = p[k] + 0.0;  // -0 and +0 are the same position
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &c, sizeof(bits));
+    h = mix(h ^ bits);
+  }
+  return h;
+}
+
 // Welds vertices at exactly the same position (STL repeats each vertex per
 // facet; a file's objects share vertices) so that a closed surface is one
 // connected mesh; vertices are numbered in the order they first appear, and
-// triangles with a repeated vertex (they bound nothing) are dropped.
+// triangles with a repeated vertex (they bound nothing) are dropped. The
+// positions go into an open-addressing hash table (linear probing, at most
+// half full): linear in the vertices, where a sort was n log n.
 void weld(const mesh_detail::RawMesh& raw, TriangleMesh* out) {
   const std::size_t n = raw.vertices_mm.size();
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  const auto less = [&](std::uint32_t a, std::uint32_t b) {
-    const Eigen::Vector3d& p = raw.vertices_mm[a];
-    const Eigen::Vector3d& q = raw.vertices_mm[b];
-    if (p.x() != q.x()) return p.x() < q.x();
-    if (p.y() != q.y()) return p.y() < q.y();
-    if (p.z() != q.z()) return p.z() < q.z();
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), less);
+  constexpr std::uint32_t kEmpty = 0xffffffffu;
+  std::size_t capacity = 16;
+  while (capacity < 2 * n) capacity *= 2;
+  const std::size_t mask = capacity - 1;
+  std::vector<std::uint32_t> table(capacity, kEmpty);
   std::vector<std::uint32_t> first(n);  // the first raw vertex at the same position
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool same = i > 0 && raw.vertices_mm[order[i]] == raw.vertices_mm[order[i - 1]];
-    first[order[i]] = same ? first[order[i - 1]] : order[i];
+  for (std::size_t v = 0; v < n; ++v) {
+    const Eigen::Vector3d& p = raw.vertices_mm[v];
+    std::size_t slot = positionHash(p) & mask;
+    while (table[slot] != kEmpty && raw.vertices_mm[table[slot]] != p) slot = (slot + 1) & mask;
+    if (table[slot] == kEmpty) table[slot] = static_cast<std::uint32_t>(v);
+    first[v] = table[slot];
   }
   std::vector<int> index(n, -1);
   for (std::size_t v = 0; v < n; ++v) {
