@@ -6,6 +6,7 @@ narrowgap_add_plugin(collision_ode
   SOURCES
     src/options.cpp
     src/ode_runtime.cpp
+    src/mesh_tree.cpp
     src/ode_mesh.cpp
     src/ode_contacts.cpp
     src/ode_world.cpp

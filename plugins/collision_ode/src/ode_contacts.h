@@ -23,6 +23,9 @@ inline constexpr double kTouch_mm = 1e-6;  // segment ends this close to a mesh 
 inline constexpr int kMaxContacts = 4096;  // per dCollide; ODE stops at this many (a probe touching more triangles)
 inline constexpr int kSamples = 9;         // axis samples of a capsule against a mesh
 inline constexpr double kGrowth = 4.0;     // margin growth of unbounded queries
+// ODE's sphere at the mesh tree's nearest point reaches this far past the
+// tree's distance: beyond OPCODE's single-precision vertices (1e-4 mm at 2 m).
+inline constexpr double kConfirm_mm = 0.01;
 
 // The twelve edges of a box of half extents h, in its frame: along each axis,
 // the two other coordinates at their four sign combinations.

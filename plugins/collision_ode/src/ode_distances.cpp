@@ -37,7 +37,7 @@ double OdeWorld::sphereAt(const Vec3& p, double r, int obstacle, double m, Shape
   const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
   out->distance_mm = std::numeric_limits<double>::infinity();
   ShapeDistance d;
-  if (roundGeom(p, p, r, obstacle_geoms_[obstacle][0], mesh, m, &d)) *out = d;
+  if (roundGeom(p, p, r, obstacle_geoms_[obstacle], mesh, m, &d)) *out = d;
   return out->distance_mm;
 }
 
@@ -90,6 +90,28 @@ bool OdeWorld::axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, 
   return true;
 }
 
+bool OdeWorld::meshDistance(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out) {
+  // The plugin's tree finds the point of the axis nearest to the surface and
+  // its distance; ODE measures at that point, with a sphere just past the
+  // tree's distance (so it visits only the triangles there).
+  const ObstacleModel& o = model_->obstacles[obstacle];
+  SegmentNearest near;
+  if (!o.mesh->tree().nearest(o.X_OW * a, o.X_OW * b, r + m + kConfirm_mm, &near)) return false;
+  const Vec3 p = a + near.t * (b - a);
+  ShapeDistance d;
+  if (roundGeom(p, p, r, obstacle_geoms_[obstacle], true, near.distance_mm - r + kConfirm_mm, &d)) {
+    if (!(d.distance_mm < m)) return false;
+    *out = d;
+    return true;
+  }
+  // ODE found no triangle where the tree did (seen when the axis crosses the
+  // surface at the sphere's centre, once in 30,000 queries of the engine bay
+  // study): ODE alone, the sphere inflated by the margin, or the axis sampled
+  // and refined.
+  if ((b - a).norm() > 0.0) return axisSearch(a, b, r, obstacle, false, m, out);
+  return roundGeom(a, a, r, obstacle_geoms_[obstacle], true, m, out);
+}
+
 bool OdeWorld::insideMesh(const Vec3& p_W, int obstacle) {
   const ObstacleModel& o = model_->obstacles[obstacle];
   const Eigen::Isometry3d& X_WO = scene().obstacles[obstacle].X_WO;
@@ -109,11 +131,16 @@ bool OdeWorld::insideMesh(const Vec3& p_W, int obstacle) {
     int count = 0;
     {
       std::lock_guard<std::mutex> lock(meshLock());
-      count = dCollide(ray_, obstacle_geoms_[obstacle][1], kMaxContacts, contacts, sizeof(dContactGeom));
+      count = dCollide(ray_, obstacle_geoms_[obstacle], kMaxContacts, contacts, sizeof(dContactGeom));
     }
-    // Crossings at the same distance along the ray are one crossing.
+    // The trimesh holds each triangle twice: the reversed copies (indices
+    // from triangleCount() on) are not counted. Crossings at the same
+    // distance along the ray are one crossing.
     std::vector<double> t;
-    for (int i = 0; i < count; ++i) t.push_back(contacts[i].depth);
+    for (int i = 0; i < count; ++i) {
+      const int triangle = contacts[i].g1 == ray_ ? contacts[i].side2 : contacts[i].side1;
+      if (triangle < o.mesh->triangleCount()) t.push_back(contacts[i].depth);
+    }
     std::sort(t.begin(), t.end());
     int crossings = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
@@ -130,10 +157,16 @@ void OdeWorld::interiorEnds(std::initializer_list<Vec3> ends, double r, int obst
   for (const Vec3& p : ends) {
     if (!insideMesh(p, obstacle)) continue;
     // The distance from p to the surface: a sphere grown until it touches.
+    // The tree's distance first, so that ODE's sphere reaches only the nearest triangles.
+    SegmentNearest near;
+    const Vec3 p_M = o.X_OW * p;
+    const double start = o.mesh->tree().nearest(p_M, p_M, std::numeric_limits<double>::infinity(), &near)
+                             ? near.distance_mm + kConfirm_mm
+                             : kPad_mm;
     ShapeDistance s;
     bool hit = false;
-    for (double rho = kPad_mm; !hit && rho < 4.0 * o.mesh->diagonal() + 4.0 * kPad_mm; rho *= kGrowth) {
-      hit = roundGeom(p, p, 0.0, obstacle_geoms_[obstacle][0], true, rho, &s);
+    for (double rho = start; !hit && rho < 4.0 * o.mesh->diagonal() + 4.0 * kPad_mm; rho *= kGrowth) {
+      hit = roundGeom(p, p, 0.0, obstacle_geoms_[obstacle], true, rho, &s);
     }
     if (!hit) continue;
     const double dist = std::max(s.distance_mm, 0.0);
@@ -156,18 +189,19 @@ bool OdeWorld::roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacl
   const bool mesh = o.type == ShapeType::kMesh;
   bool found = false;
   ShapeDistance best;
-  if (!segment || o.type == ShapeType::kSphere || o.type == ShapeType::kCapsule) {
+  if (mesh) {
+    found = meshDistance(a, b, r, obstacle, m, &best);
+  } else if (!segment || o.type == ShapeType::kSphere || o.type == ShapeType::kCapsule) {
     // ODE's closed forms (sphere against anything, capsule against sphere and capsule).
     found = std::isfinite(sphereOrCapsule(a, b, r, obstacle, m, &best));
   } else if (o.type == ShapeType::kBox) {
     // ODE's capsule-box is exact when separated; overlapping, its depth is
     // that of one axis point, not the deepest.
-    found = roundGeom(a, b, r, obstacle_geoms_[obstacle][0], false, m, &best);
+    found = roundGeom(a, b, r, obstacle_geoms_[obstacle], false, m, &best);
     if (found && best.distance_mm <= 0.0) found = axisSearch(a, b, r, obstacle, true, m, &best);
   } else {
-    // Cylinders (no capsule-cylinder collider in ODE without libccd) and
-    // meshes (ODE's capsule-trimesh depths are approximate).
-    found = axisSearch(a, b, r, obstacle, !mesh, m, &best);
+    // Cylinders: no capsule-cylinder collider in ODE without libccd.
+    found = axisSearch(a, b, r, obstacle, true, m, &best);
   }
   if (mesh && model_->options.solid_meshes && o.mesh->closed()) interiorEnds({a, b}, r, obstacle, &best, &found);
   if (found) *out = best;
@@ -178,7 +212,7 @@ double OdeWorld::sphereOrCapsule(const Vec3& a, const Vec3& b, double r, int obs
   const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
   out->distance_mm = std::numeric_limits<double>::infinity();
   ShapeDistance d;
-  if (roundGeom(a, b, r, obstacle_geoms_[obstacle][0], mesh, m, &d)) *out = d;
+  if (roundGeom(a, b, r, obstacle_geoms_[obstacle], mesh, m, &d)) *out = d;
   return out->distance_mm;
 }
 
@@ -209,7 +243,7 @@ bool OdeWorld::probeObstacle(const Probe& probe, int obstacle, double m, ShapeDi
   const ObstacleModel& o = model_->obstacles[obstacle];
   bool found = false;
   ShapeDistance best;
-  found = boxTarget(probe, obstacle_geoms_[obstacle][0], o.type == ShapeType::kMesh, m, &best);
+  found = boxTarget(probe, obstacle_geoms_[obstacle], o.type == ShapeType::kMesh, m, &best);
   for (const auto& [e0, e1] : boxEdges(probe.half_mm)) {
     ShapeDistance d;
     if (roundObstacle(probe.X_WS * e0, probe.X_WS * e1, 0.0, obstacle, m, &d) &&

@@ -1,6 +1,6 @@
 #include "ode_mesh.h"
 
-#include <map>
+#include <algorithm>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -15,6 +15,8 @@ OdeMesh::OdeMesh(const TriangleMesh& mesh) {
   if (mesh.vertices_mm.empty() || mesh.triangles.empty()) throw std::invalid_argument("ode: " + what + " is empty");
   const int n = static_cast<int>(mesh.vertices_mm.size());
   box_min_ = box_max_ = mesh.vertices_mm.front();
+  vertices_.reserve(3 * mesh.vertices_mm.size());
+  two_sided_indices_.reserve(6 * mesh.triangles.size());
   for (const auto& v : mesh.vertices_mm) {
     if (!v.allFinite()) throw std::invalid_argument("ode: " + what + " has a vertex that is not finite");
     for (int k = 0; k < 3; ++k) vertices_.push_back(static_cast<dReal>(v[k]));
@@ -23,7 +25,8 @@ OdeMesh::OdeMesh(const TriangleMesh& mesh) {
   }
   any_vertex_ = mesh.vertices_mm.front();
   diagonal_ = (box_max_ - box_min_).norm();
-  std::map<std::pair<int, int>, int> edges;  // undirected edge -> number of triangles
+  std::vector<std::pair<int, int>> edges;  // undirected, one per triangle side
+  edges.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) {
       if (t[k] < 0 || t[k] >= n) {
@@ -31,32 +34,33 @@ OdeMesh::OdeMesh(const TriangleMesh& mesh) {
       }
     }
     for (int k = 0; k < 3; ++k) {
-      front_indices_.push_back(static_cast<dTriIndex>(t[k]));
+      two_sided_indices_.push_back(static_cast<dTriIndex>(t[k]));
       const int u = t[k];
       const int v = t[(k + 1) % 3];
-      ++edges[{std::min(u, v), std::max(u, v)}];
+      edges.emplace_back(std::min(u, v), std::max(u, v));
     }
   }
-  two_sided_indices_ = front_indices_;
   for (const auto& t : mesh.triangles) {
     for (int k : {0, 2, 1}) two_sided_indices_.push_back(static_cast<dTriIndex>(t[k]));
   }
-  closed_ = true;
-  for (const auto& [edge, count] : edges) closed_ = closed_ && count == 2;
+  triangle_count_ = static_cast<int>(mesh.triangles.size());
+  tree_ = MeshTree(mesh);  // the indices and vertices are checked
+  // Closed: every undirected edge is a side of exactly two triangles.
+  std::sort(edges.begin(), edges.end());
+  closed_ = edges.size() % 2 == 0;
+  for (std::size_t i = 0; closed_ && i < edges.size(); i += 2) {
+    closed_ = edges[i] == edges[i + 1] && (i + 2 == edges.size() || edges[i + 2] != edges[i]);
+  }
 
   OdeThread::ensure();
   std::lock_guard<std::mutex> lock(meshLock());
-  front_ = dGeomTriMeshDataCreate();
   two_sided_ = dGeomTriMeshDataCreate();
-  dGeomTriMeshDataBuildDouble(front_, vertices_.data(), 3 * sizeof(dReal), n, front_indices_.data(),
-                              static_cast<int>(front_indices_.size()), 3 * sizeof(dTriIndex));
   dGeomTriMeshDataBuildDouble(two_sided_, vertices_.data(), 3 * sizeof(dReal), n, two_sided_indices_.data(),
                               static_cast<int>(two_sided_indices_.size()), 3 * sizeof(dTriIndex));
 }
 
 OdeMesh::~OdeMesh() {
   std::lock_guard<std::mutex> lock(meshLock());
-  if (front_) dGeomTriMeshDataDestroy(front_);
   if (two_sided_) dGeomTriMeshDataDestroy(two_sided_);
 }
 

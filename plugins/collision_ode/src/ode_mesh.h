@@ -3,11 +3,14 @@
 //
 // ODE's sphere and capsule trimesh colliders skip a triangle when the probe's
 // centre lies behind its plane, so a single trimesh is a one-sided surface.
-// The mesh is therefore built twice: as given (`front`, for rays), and with
-// every triangle also present with its winding reversed (`two_sided`, one BVH
-// traversal for both sides): distances to it are unsigned surface distances. A mesh whose
+// The trimesh therefore holds every triangle twice, as given and with its
+// winding reversed (`two_sided`, one BVH traversal for both sides): distances
+// to it are unsigned surface distances, and a ray (culling no back faces)
+// meets each crossing twice at the same distance. A mesh whose
 // every edge is shared by exactly two triangles is `closed` and bounds a
-// solid (inside tests by ray parity, in OdeWorld).
+// solid (inside tests by ray parity, in OdeWorld). The plugin's own tree over
+// the triangles (mesh_tree.h) finds where a probe is nearest to the mesh, so
+// that ODE is asked there only.
 #pragma once
 
 #include <ode/ode.h>
@@ -15,6 +18,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mesh_tree.h"
 #include "narrowgap/geometry.h"
 
 namespace narrowgap::collision_ode {
@@ -26,9 +30,11 @@ class OdeMesh {
   OdeMesh(const OdeMesh&) = delete;
   OdeMesh& operator=(const OdeMesh&) = delete;
 
-  dTriMeshDataID front() const { return front_; }
   dTriMeshDataID twoSided() const { return two_sided_; }
   bool closed() const { return closed_; }
+  // The mesh's triangles; the trimesh's triangle i + triangleCount() is triangle i reversed.
+  int triangleCount() const { return triangle_count_; }
+  const MeshTree& tree() const { return tree_; }
   // A vertex, in the mesh frame: a point on the surface, for upper bounds.
   const Eigen::Vector3d& anyVertex() const { return any_vertex_; }
   // The length of the diagonal of the mesh's bounding box, mm.
@@ -38,11 +44,11 @@ class OdeMesh {
 
  private:
   std::vector<dReal> vertices_;
-  std::vector<dTriIndex> front_indices_;
   std::vector<dTriIndex> two_sided_indices_;
-  dTriMeshDataID front_ = nullptr;
   dTriMeshDataID two_sided_ = nullptr;
   bool closed_ = false;
+  int triangle_count_ = 0;
+  MeshTree tree_;
   Eigen::Vector3d any_vertex_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_min_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_max_ = Eigen::Vector3d::Zero();

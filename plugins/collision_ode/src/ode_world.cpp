@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <stdexcept>
 
 #include "ode_runtime.h"
@@ -85,36 +85,35 @@ OdeWorld::~OdeWorld() {
 void OdeWorld::makeGeoms() {
   OdeThread::ensure();
   std::lock_guard<std::mutex> lock(meshLock());
+  // Each geom's data points at its obstacle's index (a fixed vector: the pointers stay valid).
+  obstacle_index_.resize(model_->obstacles.size());
+  std::iota(obstacle_index_.begin(), obstacle_index_.end(), 0);
   space_ = dHashSpaceCreate(nullptr);
   dSpaceSetCleanup(space_, 1);
   for (std::size_t i = 0; i < model_->obstacles.size(); ++i) {
     const ObstacleModel& o = model_->obstacles[i];
     const Obstacle& source = scene().obstacles[i];
     const Shape& s = source.shape;
-    std::array<dGeomID, 2> g{nullptr, nullptr};
+    dGeomID g = nullptr;
     switch (s.type) {
       case ShapeType::kBox:
-        g[0] = dCreateBox(space_, s.size_mm.x(), s.size_mm.y(), s.size_mm.z());
+        g = dCreateBox(space_, s.size_mm.x(), s.size_mm.y(), s.size_mm.z());
         break;
       case ShapeType::kSphere:
-        g[0] = dCreateSphere(space_, s.radius_mm);
+        g = dCreateSphere(space_, s.radius_mm);
         break;
       case ShapeType::kCapsule:
-        g[0] = dCreateCapsule(space_, s.radius_mm, s.length_mm);
+        g = dCreateCapsule(space_, s.radius_mm, s.length_mm);
         break;
       case ShapeType::kCylinder:
-        g[0] = dCreateCylinder(space_, s.radius_mm, s.length_mm);
+        g = dCreateCylinder(space_, s.radius_mm, s.length_mm);
         break;
       case ShapeType::kMesh:
-        g[0] = dCreateTriMesh(space_, o.mesh->twoSided(), nullptr, nullptr, nullptr);
-        g[1] = dCreateTriMesh(space_, o.mesh->front(), nullptr, nullptr, nullptr);
+        g = dCreateTriMesh(space_, o.mesh->twoSided(), nullptr, nullptr, nullptr);
         break;
     }
-    for (dGeomID geom : g) {
-      if (!geom) continue;
-      setPose(geom, source.X_WO);
-      dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
-    }
+    setPose(g, source.X_WO);
+    dGeomSetData(g, &obstacle_index_[i]);
     obstacle_geoms_.push_back(g);
   }
   for (const BodyShape& body_shape : body().shapes) {
@@ -200,7 +199,7 @@ const std::vector<int>& OdeWorld::candidates(const Probe& probe, double m) {
   }
   auto near = [](void* data, dGeomID, dGeomID o2) {
     auto* self = static_cast<OdeWorld*>(data);
-    const int index = static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(o2)));
+    const int index = *static_cast<const int*>(dGeomGetData(o2));
     if (self->stamp_[index] == self->stamp_now_) return;
     self->stamp_[index] = self->stamp_now_;
     self->candidates_.push_back(index);
@@ -218,7 +217,7 @@ const std::vector<int>& OdeWorld::candidates(const Probe& probe, double m) {
 bool OdeWorld::pointInPrimitive(const Vec3& p_W, int obstacle) const {
   const ObstacleModel& o = model_->obstacles[obstacle];
   const Shape& s = scene().obstacles[obstacle].shape;
-  const dGeomID g = obstacle_geoms_[obstacle][0];
+  const dGeomID g = obstacle_geoms_[obstacle];
   switch (o.type) {
     case ShapeType::kBox: {
       // dGeomBoxPointDepth returns -(distance to the far face) just outside a face: useless for touching.
@@ -262,15 +261,15 @@ bool OdeWorld::segmentTouches(const Eigen::Vector3d& a_W, const Eigen::Vector3d&
   for (int o : candidates(probe, kPad_mm)) {
     const ObstacleModel& ob = model_->obstacles[o];
     if (ob.type != ShapeType::kMesh) {
-      if (pointInPrimitive(a_W, o) || pointInPrimitive(b_W, o) || rayHits(a_W, b_W, obstacle_geoms_[o][0], false)) {
+      if (pointInPrimitive(a_W, o) || pointInPrimitive(b_W, o) || rayHits(a_W, b_W, obstacle_geoms_[o], false)) {
         return true;
       }
       continue;
     }
-    if (rayHits(a_W, b_W, obstacle_geoms_[o][1], true)) return true;
+    if (rayHits(a_W, b_W, obstacle_geoms_[o], true)) return true;
     for (const Vec3& p : {a_W, b_W}) {
       ShapeDistance d;
-      if (roundGeom(p, p, 0.0, obstacle_geoms_[o][0], true, kTouch_mm, &d)) return true;
+      if (roundGeom(p, p, 0.0, obstacle_geoms_[o], true, kTouch_mm, &d)) return true;
     }
     if (model_->options.solid_meshes && ob.mesh->closed() && insideMesh(a_W, o)) return true;
   }

@@ -34,8 +34,13 @@
 //                                           about 2e-6 mm at 200 mm
 //   capsule vs mesh                         ODE's capsule-trimesh depths are
 //                                           wrong when deep: not used; the
-//                                           least sphere distance along the
-//                                           axis, sampled, then refined
+//                                           sphere distance at the axis point
+//                                           nearest to the mesh
+//   (both against meshes)                   the plugin's own box tree over the
+//                                           triangles (mesh_tree.h) finds that
+//                                           point and its distance; ODE's
+//                                           sphere is inflated just past it,
+//                                           so ODE visits a few triangles
 //   box (body shape)                        the rounded box (box + ball of
 //                                           radius m) as three boxes grown
 //                                           along one axis each and twelve
@@ -130,6 +135,9 @@ class OdeWorld final : public CollisionBackend {
   // Signed distance of a probe to one obstacle if it is < m (the margin).
   bool probeObstacle(const Probe& probe, int obstacle, double m, ShapeDistance* out);
   bool roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
+  // A swept sphere against a mesh obstacle, if < m: where the mesh tree puts
+  // the axis nearest, measured by ODE.
+  bool meshDistance(const Vec3& a, const Vec3& b, double r, int obstacle, double m, ShapeDistance* out);
   // The least sphere distance along the axis (golden section; sampled first when not convex).
   bool axisSearch(const Vec3& a, const Vec3& b, double r, int obstacle, bool convex, double m, ShapeDistance* out);
   // Exact distance of a sphere (radius r at p) to an obstacle, if < m; infinity otherwise.
@@ -150,8 +158,9 @@ class OdeWorld final : public CollisionBackend {
   std::shared_ptr<const WorldModel> model_;
   std::vector<Probe> body_;  // the current poses
   dSpaceID space_ = nullptr;
-  std::vector<std::array<dGeomID, 2>> obstacle_geoms_;  // meshes: [0] two-sided, [1] as given (rays)
-  std::vector<dGeomID> body_geoms_;                     // plain body shapes, for self pairs
+  std::vector<int> obstacle_index_;      // what each obstacle geom's data points at
+  std::vector<dGeomID> obstacle_geoms_;  // meshes: the two-sided trimesh (a ray meets each crossing twice)
+  std::vector<dGeomID> body_geoms_;      // plain body shapes, for self pairs
   dGeomID probe_sphere_ = nullptr;
   dGeomID probe_capsule_ = nullptr;
   dGeomID bound_ = nullptr;  // a sphere around a probe, for the broad phase

@@ -11,6 +11,15 @@ target_compile_definitions(collision_ode_test PRIVATE
   NARROWGAP_ODE_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_ode>")
 add_dependencies(collision_ode_test narrowgap_collision_ode)
 
+# The plugin's own mesh tree, compiled in (it is internal to the plugin).
+narrowgap_add_test(collision_ode_mesh_tree_test
+  SOURCES
+    mesh_tree_test.cpp
+    ${PROJECT_SOURCE_DIR}/plugins/collision_ode/src/mesh_tree.cpp
+  LIBRARIES narrowgap::conformance_collision
+  LABELS plugin collision)
+target_include_directories(collision_ode_mesh_tree_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/collision_ode/src)
+
 # fcl and ode on the default manikin in the engine bay (both plugin files).
 narrowgap_add_test(collision_fcl_ode_agreement_test
   SOURCES fcl_ode_agreement_test.cpp
