@@ -67,7 +67,7 @@ class MeshObstacleFile {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'G', 'F', 'C', 'L', 'B', 'V', 'H'};
-constexpr std::uint32_t kFormat = 1;
+constexpr std::uint32_t kFormat = 2;  // 2: trees fitted by RssFitter
 constexpr std::uint32_t kByteOrder = 0x01020304;
 constexpr std::size_t kNodeBytes = 15 * sizeof(double) + 3 * sizeof(std::int32_t);
 
@@ -345,7 +345,44 @@ BvhCacheSettings bvhCacheSettings(bool enabled, std::size_t min_triangles) {
   return s;
 }
 
-std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& mesh, const BvhCacheSettings& cache) {
+CacheWriter::~CacheWriter() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void CacheWriter::write(std::filesystem::path file, std::shared_ptr<const MeshObstacle> obstacle, std::uint64_t key) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    jobs_.push_back({std::move(file), std::move(obstacle), key});
+    if (!thread_.joinable()) thread_ = std::thread([this] { run(); });
+  }
+  wake_.notify_one();
+}
+
+void CacheWriter::run() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return done_ || !jobs_.empty(); });
+      if (jobs_.empty()) return;  // done, and nothing left
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+    }
+    try {
+      MeshObstacleFile::write(job.file, *job.obstacle, job.key);
+    } catch (...) {
+      // A cache that cannot be written means no caching, never an error (write removes its scratch file).
+    }
+  }
+}
+
+std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& mesh, const BvhCacheSettings& cache,
+                                                            CacheWriter& writer) {
   if (!cache.enabled || mesh.triangles.size() < std::max<std::size_t>(cache.min_triangles, 1)) {
     return std::make_shared<const MeshObstacle>(mesh);
   }
@@ -353,7 +390,7 @@ std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& 
   const std::filesystem::path file = cache.folder / (hex(key) + ".fcl-bvh");
   if (auto cached = MeshObstacleFile::read(file, mesh, key)) return cached;
   auto built = std::make_shared<const MeshObstacle>(mesh);
-  MeshObstacleFile::write(file, *built, key);
+  writer.write(file, built, key);
   return built;
 }
 

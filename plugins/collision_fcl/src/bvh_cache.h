@@ -10,7 +10,8 @@
 // holds that key, its counts and a checksum of its contents, and one that
 // does not match in every respect is built again and written over. Files are
 // written to a temporary name in the folder and renamed into place, so
-// concurrent runs never read half a file.
+// concurrent runs never read half a file; they are written by a thread of
+// their own while the run goes on (CacheWriter).
 //
 // The folder: $NARROWGAP_CACHE if set ("off" turns the cache off), else
 // $XDG_CACHE_HOME/narrowgap, else $HOME/.cache/narrowgap. narrowgap writes
@@ -18,9 +19,14 @@
 // nothing; a folder that cannot be written means no caching, never an error.
 #pragma once
 
+#include <condition_variable>
 #include <cstddef>
+#include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "mesh_obstacle.h"
 
@@ -36,8 +42,39 @@ struct BvhCacheSettings {
 // NARROWGAP_CACHE is "off", or no folder can be named.
 BvhCacheSettings bvhCacheSettings(bool enabled, std::size_t min_triangles);
 
+// Writes cache files on a thread of its own, in the order asked, so that a
+// cold run plans while its trees go to disk (a 1,000,000-triangle tree is a
+// file of about 370 MB). Destroying the writer waits for every file; the
+// world model owns it, so the files are complete when the world is gone.
+class CacheWriter {
+ public:
+  CacheWriter() = default;
+  ~CacheWriter();
+  CacheWriter(const CacheWriter&) = delete;
+  CacheWriter& operator=(const CacheWriter&) = delete;
+
+  // Thread-safe; the obstacle is immutable and kept alive until written.
+  void write(std::filesystem::path file, std::shared_ptr<const MeshObstacle> obstacle, std::uint64_t key);
+
+ private:
+  struct Job {
+    std::filesystem::path file;
+    std::shared_ptr<const MeshObstacle> obstacle;
+    std::uint64_t key = 0;
+  };
+  void run();
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Job> jobs_;
+  bool done_ = false;
+  std::thread thread_;  // started by the first write
+};
+
 // The mesh's obstacle from the cache when a valid file holds it, else built
-// (and written to the cache when enabled and the mesh is big enough).
-std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& mesh, const BvhCacheSettings& cache);
+// (and written to the cache, by `writer`, when enabled and the mesh is big
+// enough).
+std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& mesh, const BvhCacheSettings& cache,
+                                                            CacheWriter& writer);
 
 }  // namespace narrowgap::collision_fcl

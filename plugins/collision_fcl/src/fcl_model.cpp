@@ -39,10 +39,11 @@ void placeAxisObstacle(const Shape& shape, ObstacleModel& m) {
 }
 
 // The scene's distinct meshes built at once, the largest first, on up to
-// `threads` threads (0: the machine's cores): a BVH takes about 5 us a
+// `threads` threads (0: the machine's cores): a tree takes about 1 us a
 // triangle. A failure is rethrown as a serial build would meet it: the
-// first mesh in the scene's order that fails. `disk`: the cache of trees.
-MeshCache buildMeshes(const SceneGeometry& scene, unsigned threads, const BvhCacheSettings& disk) {
+// first mesh in the scene's order that fails. `disk`: the cache of trees,
+// whose new files `writer` writes.
+MeshCache buildMeshes(const SceneGeometry& scene, unsigned threads, const BvhCacheSettings& disk, CacheWriter& writer) {
   std::vector<const TriangleMesh*> meshes;
   MeshCache cache;
   for (const Obstacle& o : scene.obstacles) {
@@ -62,7 +63,7 @@ MeshCache buildMeshes(const SceneGeometry& scene, unsigned threads, const BvhCac
     for (std::size_t k; (k = next.fetch_add(1)) < order.size();) {
       const std::size_t i = order[k];
       try {
-        built[i] = loadOrBuildMeshObstacle(*meshes[i], disk);
+        built[i] = loadOrBuildMeshObstacle(*meshes[i], disk, writer);
       } catch (...) {
         failures[i] = std::current_exception();
       }
@@ -167,7 +168,8 @@ std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const 
   model->solid_meshes = options.solid_meshes;
   const BvhCacheSettings cache =
       bvhCacheSettings(options.bvh_cache, static_cast<std::size_t>(options.bvh_cache_min_triangles));
-  const MeshCache meshes = buildMeshes(*setup.scene, setup.threads, cache);
+  model->cache_writer = std::make_shared<CacheWriter>();
+  const MeshCache meshes = buildMeshes(*setup.scene, setup.threads, cache, *model->cache_writer);
   std::vector<Aabb> boxes;
   for (const Obstacle& obstacle : setup.scene->obstacles) {
     model->obstacles.push_back(obstacleModel(obstacle, meshes));

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "bvh_cache.h"
 #include "mesh_obstacle.h"
 #include "narrowgap/collision_world.h"
 #include "obstacle_tree.h"
@@ -53,6 +54,9 @@ struct WorldModel {
   ObstacleTree tree;
   bool broadphase = true;
   bool solid_meshes = true;
+  // Writes the trees built for the on-disk cache; its destruction (with the
+  // last clone's model) waits for the files.
+  std::shared_ptr<CacheWriter> cache_writer;
 };
 
 // The model of `setup`, which CollisionBackend has validated.

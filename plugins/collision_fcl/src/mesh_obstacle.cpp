@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "rss_fitter.h"
+
 namespace narrowgap::collision_fcl {
 namespace {
 
@@ -78,6 +80,7 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
   }
 
   model_ = std::make_shared<MeshModel>();
+  model_->bv_fitter = std::make_shared<RssFitter>();
   std::vector<fcl::Vector3d> points(vertices_.begin(), vertices_.end());
   std::vector<fcl::Triangle> tris;
   tris.reserve(triangles_.size());
@@ -91,13 +94,27 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
   // Topology: closed when every edge has two triangles, oriented when they
   // run along it in opposite directions. The edges' uses (triangle * 3 +
   // local edge) sorted by edge: a run of two per edge when closed.
-  std::vector<std::pair<std::uint64_t, int>> edge_uses;
-  edge_uses.reserve(triangles_.size() * 3);
-  for (int i = 0; i < triangleCount(); ++i) {
-    for (int k = 0; k < 3; ++k)
-      edge_uses.emplace_back(edgeKey(triangles_[i][k], triangles_[i][(k + 1) % 3]), 3 * i + k);
+  // Sorted by a counting sort on the edge's lower vertex, then each vertex's
+  // few uses sorted: the order of one sort of every use, in linear time.
+  std::vector<std::uint32_t> start(vertices_.size() + 1, 0);
+  for (const auto& t : triangles_) {
+    for (int k = 0; k < 3; ++k) ++start[std::min(t[k], t[(k + 1) % 3]) + 1];
   }
-  std::sort(edge_uses.begin(), edge_uses.end());
+  for (std::size_t v = 0; v < vertices_.size(); ++v) start[v + 1] += start[v];
+  std::vector<std::pair<std::uint64_t, int>> edge_uses(triangles_.size() * 3);
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (int i = 0; i < triangleCount(); ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const int u = triangles_[i][k];
+        const int v = triangles_[i][(k + 1) % 3];
+        edge_uses[next[std::min(u, v)]++] = {edgeKey(u, v), 3 * i + k};
+      }
+    }
+  }
+  for (std::size_t v = 0; v < vertices_.size(); ++v) {
+    std::sort(edge_uses.begin() + start[v], edge_uses.begin() + start[v + 1]);
+  }
   closed_ = edge_uses.size() % 2 == 0;
   for (std::size_t e = 0; closed_ && e < edge_uses.size(); e += 2) {
     closed_ = edge_uses[e].first == edge_uses[e + 1].first &&
