@@ -3,6 +3,7 @@
 #include <fcl/config.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -67,9 +68,10 @@ class MeshObstacleFile {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'G', 'F', 'C', 'L', 'B', 'V', 'H'};
-constexpr std::uint32_t kFormat = 2;  // 2: trees fitted by RssFitter
+constexpr std::uint32_t kFormat = 3;  // 2: trees fitted by RssFitter; 3: drawn in, nodes hashed by blocks
 constexpr std::uint32_t kByteOrder = 0x01020304;
 constexpr std::size_t kNodeBytes = 15 * sizeof(double) + 3 * sizeof(std::int32_t);
+constexpr int kNodesPerBlock = 4096;  // nodes read and written (and hashed) at a time
 
 struct Header {
   char magic[8];
@@ -160,7 +162,11 @@ class Writer {
   Hash hash_;
 };
 
-void packNode(const fcl::BVNode<fcl::RSSd>& n, double d[15], std::int32_t k[3]) {
+// A node as 15 doubles (the axes column by column, To, l, r) and three
+// int32 (first child, first primitive, primitive count), unaligned.
+void packNode(const fcl::BVNode<fcl::RSSd>& n, unsigned char* bytes) {
+  double d[15];
+  std::int32_t k[3];
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) d[3 * c + r] = n.bv.axis(r, c);
   for (int i = 0; i < 3; ++i) d[9 + i] = n.bv.To[i];
@@ -170,9 +176,15 @@ void packNode(const fcl::BVNode<fcl::RSSd>& n, double d[15], std::int32_t k[3]) 
   k[0] = n.first_child;
   k[1] = n.first_primitive;
   k[2] = n.num_primitives;
+  std::memcpy(bytes, d, sizeof(d));
+  std::memcpy(bytes + sizeof(d), k, sizeof(k));
 }
 
-void unpackNode(const double d[15], const std::int32_t k[3], fcl::BVNode<fcl::RSSd>& n) {
+void unpackNode(const unsigned char* bytes, fcl::BVNode<fcl::RSSd>& n) {
+  double d[15];
+  std::int32_t k[3];
+  std::memcpy(d, bytes, sizeof(d));
+  std::memcpy(k, bytes + sizeof(d), sizeof(k));
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) n.bv.axis(r, c) = d[3 * c + r];
   for (int i = 0; i < 3; ++i) n.bv.To[i] = d[9 + i];
@@ -242,11 +254,11 @@ bool MeshObstacleFile::fill(const std::filesystem::path& file, const TriangleMes
   auto model = std::make_shared<MeshModel>();
   const int nb = static_cast<int>(h.nodes);
   Access::allocate(*model, static_cast<int>(nv), static_cast<int>(nt), nb);
-  for (int i = 0; i < nb; ++i) {
-    double d[15];
-    std::int32_t k[3];
-    if (!r.get(d, 15) || !r.get(k, 3)) return false;
-    unpackNode(d, k, Access::nodes(*model)[i]);
+  std::vector<unsigned char> block(kNodesPerBlock * kNodeBytes);
+  for (int first = 0; first < nb; first += kNodesPerBlock) {
+    const int count = std::min(kNodesPerBlock, nb - first);
+    if (!r.get(block.data(), static_cast<std::size_t>(count) * kNodeBytes)) return false;
+    for (int i = 0; i < count; ++i) unpackNode(&block[i * kNodeBytes], Access::nodes(*model)[first + i]);
   }
   if (!r.get(Access::primitives(*model), nt)) return false;
   const std::uint64_t checksum = r.checksum();
@@ -304,12 +316,12 @@ void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstac
       w.put(o.edge_normals_.data(), o.edge_normals_.size());
     }
     const fcl::BVNode<fcl::RSSd>* nodes = Access::nodes(*o.model_);
-    for (std::uint64_t i = 0; i < h.nodes; ++i) {
-      double d[15];
-      std::int32_t k[3];
-      packNode(nodes[i], d, k);
-      w.put(d, 15);
-      w.put(k, 3);
+    std::vector<unsigned char> block(kNodesPerBlock * kNodeBytes);
+    const int nb = static_cast<int>(h.nodes);
+    for (int first = 0; first < nb; first += kNodesPerBlock) {
+      const int count = std::min(kNodesPerBlock, nb - first);
+      for (int i = 0; i < count; ++i) packNode(nodes[first + i], &block[i * kNodeBytes]);
+      w.put(block.data(), static_cast<std::size_t>(count) * kNodeBytes);
     }
     w.put(Access::primitives(*o.model_), o.triangles_.size());
     const std::uint64_t checksum = w.checksum();

@@ -14,6 +14,7 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
 constexpr int kAxisSample = 64;  // triangles whose vertices set a big node's axes
+constexpr int kDrawInMax = 256;  // nodes of up to this many triangles get their rectangle drawn in
 
 // A right-handed orthonormal frame whose first axis is x (unit).
 Mat3 frameAlong(const Vec3& x, const Vec3& z_hint) {
@@ -93,14 +94,37 @@ fcl::RSSd RssFitter::fit(unsigned int* primitives, int count) {
       scale = std::max(scale, corner(i, k).cwiseAbs().maxCoeff());
     }
   }
+  const double r = 0.5 * (hi.z() - lo.z());
+  const double mid = 0.5 * (lo.z() + hi.z());
+  if (count > 1 && count <= kDrawInMax && r > 0.0) {
+    // The rectangle drawn in: a vertex at height dz from it may lie outside
+    // it by s = sqrt(r^2 - dz^2) in the plane, so s / sqrt(2) along each
+    // axis. Where the bounds cross, every vertex is that near their middle.
+    Vec3 in_lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 in_hi = -in_lo;
+    for (int i = 0; i < count; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 p = axes.transpose() * corner(i, k);
+        const double dz = p.z() - mid;
+        const double slack = std::sqrt(std::max(0.0, r * r - dz * dz)) * M_SQRT1_2;
+        in_lo = in_lo.cwiseMin((p.array() + slack).matrix());
+        in_hi = in_hi.cwiseMax((p.array() - slack).matrix());
+      }
+    }
+    for (int d = 0; d < 2; ++d) {
+      if (in_lo[d] > in_hi[d]) in_lo[d] = in_hi[d] = 0.5 * (in_lo[d] + in_hi[d]);
+      lo[d] = in_lo[d];
+      hi[d] = in_hi[d];
+    }
+  }
   fcl::RSSd rss;
   rss.axis = axes;
   rss.l[0] = hi.x() - lo.x();
   rss.l[1] = hi.y() - lo.y();
   // The projections carry rounding of about 1e-16 of the coordinates: the
   // radius is padded by more, so that every vertex stays inside.
-  rss.r = 0.5 * (hi.z() - lo.z()) + 1e-12 * scale;
-  rss.To = axes * Vec3(lo.x(), lo.y(), 0.5 * (lo.z() + hi.z()));
+  rss.r = r + 1e-12 * scale;
+  rss.To = axes * Vec3(lo.x(), lo.y(), mid);
   return rss;
 }
 

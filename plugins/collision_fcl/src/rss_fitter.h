@@ -8,13 +8,14 @@
 // A node's RSS: the axes are the principal axes of its vertices (of 64
 // triangles evenly spread over a bigger node; Eigen's closed-form 3x3 eigen
 // solver), largest spread first; a single triangle's
-// are its longest edge and its normal. The rectangle spans the vertices'
-// extent along the first two axes, at the middle of their extent along the
-// third, and the radius is half that extent: every vertex lies within the
-// radius of the rectangle (straight above or below it), so the volume holds
-// the triangles. It is looser than FCL's by up to the radius along the
-// rectangle's edges (FCL rounds the corners in); that costs a few more node
-// visits, not exactness (docs/collision_fcl.md).
+// are its longest edge and its normal. The radius is half the vertices'
+// extent along the third axis, the rectangle lies at its middle, and spans
+// their extent along the first two axes drawn in by what the radius allows:
+// a vertex at height dz may lie outside by sqrt(r^2 - dz^2), taken as
+// 1/sqrt(2) of it along each axis. Every vertex is then within the radius of
+// the rectangle, so the volume holds the triangles; FCL's own fit draws the
+// corners in further (a few more node visits here, not a loss of exactness;
+// docs/collision_fcl.md).
 #pragma once
 
 #include <fcl/geometry/bvh/detail/BV_fitter_base.h>
