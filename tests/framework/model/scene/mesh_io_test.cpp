@@ -114,6 +114,30 @@ TEST(MeshIo, BinaryStlRoundTrip) {
   std::filesystem::remove(file);
 }
 
+// Welding: equal positions (-0 and +0 too) become one vertex, numbered in
+// the order they first appear; a triangle left with a repeated vertex is
+// dropped; positions that differ at all stay apart.
+TEST(MeshIo, WeldsEqualPositionsInTheOrderTheyFirstAppear) {
+  const auto file = std::filesystem::path(::testing::TempDir()) / "narrowgap_mesh_io_weld.obj";
+  {
+    std::ofstream out(file);
+    out << "v 1 0 0\nv 0 0 0\nv 0 1 0\nv -0 0 0\nv 1 0 0\nv 0 0 1\nv 1e-300 0 0\n"
+           "f 1 2 3\nf 5 4 6\nf 2 4 3\nf 7 3 6\n";
+  }
+  const auto mesh = loadMesh(file);
+  std::filesystem::remove(file);
+  ASSERT_EQ(mesh->vertices_mm.size(), 5u);
+  EXPECT_EQ(mesh->vertices_mm[0], Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(mesh->vertices_mm[1], Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(mesh->vertices_mm[2], Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(mesh->vertices_mm[3], Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(mesh->vertices_mm[4], Eigen::Vector3d(1e-300, 0, 0));
+  ASSERT_EQ(mesh->triangles.size(), 3u);
+  EXPECT_EQ(mesh->triangles[0], Eigen::Vector3i(0, 1, 2));
+  EXPECT_EQ(mesh->triangles[1], Eigen::Vector3i(0, 1, 3));
+  EXPECT_EQ(mesh->triangles[2], Eigen::Vector3i(4, 2, 3));
+}
+
 TEST(MeshIo, WriteToMissingFolderThrows) {
   const auto cube = loadMesh(kMeshes / "cube_ascii.stl");
   EXPECT_THROW(writeBinaryStl(*cube, kMeshes / "no_such_folder" / "x.stl"), std::runtime_error);
