@@ -466,7 +466,7 @@ def section(rows, references, args, command, exe):
            "result folder, which itself asks the collision backend for the returned motion's distances again "
            "(trajectory.csv, result.json, the report's clearances). Peak is the maximum resident set size from "
            "`/usr/bin/time -v`; MB are 10^6 bytes. The fcl rows run with an empty cache of mesh trees "
-           "(`NARROWGAP_CACHE`, docs/collision_fcl.md): each builds its trees and writes them for the next run; "
+           "(`NARROWGAP_CACHE`, docs/collision_fcl.md): each builds its trees and writes them for the next run (on a thread of its own, while it plans); "
            "the rows marked warm cache read the files a run before them wrote. Transparent huge pages: "
            f"{huge_pages()} (narrowgap asks glibc for them where the kernel gives them on request; "
            "`NARROWGAP_HUGEPAGES=0` turns that off, README \"Performance\").",
