@@ -1,6 +1,6 @@
 // The meshes' bounding-volume trees cached on disk, so that the second run of
-// a big scene loads in a fraction of the build time (FCL builds a tree at
-// about 2.5 us a triangle; reading one back is a copy).
+// a big scene loads in a fraction of the build time (a tree takes about
+// 1 us a triangle to build; reading one back is a copy, 0.2 us).
 //
 // A cache file holds everything a MeshObstacle derives from its mesh: the
 // vertices and triangles, FCL's tree (its nodes and primitive order), the
