@@ -11,9 +11,10 @@ closed and consistently oriented (every directed edge exactly once and its
 reverse exactly once, vertices welded by their float32 value, no degenerate
 triangle) with outward normals (positive volume, the same for every k). The
 study is the original with only `scene` replaced; each variant runs
-`narrowgap run STUDY --out DIR --quiet --set parameters.threads=1
---set stack.collision.plugin=BACKEND` under `/usr/bin/time -v`, N times, and
-the medians are printed as a Markdown table (`--write-doc` also puts it in the
+`narrowgap run STUDY --out DIR --set parameters.threads=1
+--set stack.collision.plugin=BACKEND` under `/usr/bin/time -v`, N times (the
+summary's last line gives the time to write the result folder), and the
+medians are printed as a Markdown table (`--write-doc` also puts it in the
 "Big scenes" section of docs/performance.md). The shipped study is run once
 per backend too, for its plan (`--no-reference` skips it).
 
@@ -327,7 +328,7 @@ def run_once(exe, study_path, out, backend, sets, cache="off"):
     if os.path.exists(out):
         shutil.rmtree(out)
     env = dict(os.environ, NARROWGAP_CACHE=cache)
-    cmd = [exe, "run", study_path, "--out", out, "--quiet", "--set", "parameters.threads=1",
+    cmd = [exe, "run", study_path, "--out", out, "--set", "parameters.threads=1",
            "--set", f"stack.collision.plugin={backend}"]
     for s in sets:
         cmd += ["--set", s]
@@ -335,14 +336,15 @@ def run_once(exe, study_path, out, backend, sets, cache="off"):
     proc = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True, env=env)
     wall = time.perf_counter() - start
     m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr)
+    written = re.search(r"^result +.* \(written in ([0-9.]+) s\)$", proc.stdout, re.MULTILINE)
     result_file = os.path.join(out, "result.json")
-    if not m or not os.path.exists(result_file):
+    if not m or not written or not os.path.exists(result_file):
         raise SystemExit(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stdout}{proc.stderr}")
     with open(result_file) as f:
         result = json.load(f)
     size = lambda name: os.path.getsize(os.path.join(out, name)) / 1e6 if os.path.exists(os.path.join(out, name)) \
         else float("nan")  # noqa: E731
-    return {"wall": wall, "peak": int(m.group(1)) / 1024.0, "result": result,
+    return {"wall": wall, "peak": int(m.group(1)) / 1024.0, "result": result, "write": float(written.group(1)),
             "report": size("report.html"), "glb": size("result.glb")}
 
 
@@ -371,7 +373,8 @@ def summarize(runs):
     status = ", ".join(f"{s} {statuses.count(s)}/{len(statuses)}" for s in dict.fromkeys(statuses))
     return {"planning": total, "setup": stage.get("setup", float("nan")),
             "sphere": stage.get("sphere_path", float("nan")), "wall": wall,
-            "writing": med([r["wall"] - r["result"]["timing"]["total"] for r in runs]),
+            "writing": med([r["write"] for r in runs]),
+            "rest": med([r["wall"] - r["result"]["timing"]["total"] - r["write"] for r in runs]),
             "peak": med([r["peak"] for r in runs]), "report": med([r["report"] for r in runs]),
             "glb": med([r["glb"] for r in runs]), "status": status, "stages": stage,
             "plans": list(dict.fromkeys(plan_of(r["result"]) for r in runs)), "runs": len(runs)}
@@ -381,14 +384,14 @@ def summarize(runs):
 
 def table(rows):
     lines = ["| backend | triangles | planning s | of which setup s | sphere path s | whole process s "
-             "| writing etc. s | peak MiB | report.html MB | result.glb MB | status |",
-             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
+             "| writing s | start-up, reading s | peak MiB | report.html MB | result.glb MB | status |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
     for backend, tris, s in rows:
         if s is None:
-            lines.append(f"| {backend} | {tris:,} | skipped (over --max-triangles-ode) | | | | | | | | |")
+            lines.append(f"| {backend} | {tris:,} | skipped (over --max-triangles-ode) | | | | | | | | | |")
             continue
         lines.append(f"| {backend} | {tris:,} | {s['planning']:.2f} | {s['setup']:.2f} | {s['sphere']:.2f} "
-                     f"| {s['wall']:.2f} | {s['writing']:.2f} | {s['peak']:,.0f} | {s['report']:.1f} "
+                     f"| {s['wall']:.2f} | {s['writing']:.2f} | {s['rest']:.2f} | {s['peak']:,.0f} | {s['report']:.1f} "
                      f"| {s['glb']:.1f} | {s['status']} |")
     return lines
 
@@ -431,7 +434,8 @@ def interpretation(rows):
                      f"from {s0['wall']:.2f} s to {s1['wall']:.2f} s ({s1['wall'] / s0['wall']:.1f}x). ")
         for t, s in ([measured[0], measured[-1]] if len(measured) > 1 else measured):
             text += (f"At {t:,} triangles setup is {percent(s['setup'], s['planning'])} of planning, "
-                     f"writing etc. {percent(s['writing'], s['wall'])} of the whole process, peak memory "
+                     f"writing the result folder {percent(s['writing'], s['wall'])} of the whole process "
+                     f"({s['writing']:.2f} s), peak memory "
                      f"{s['peak']:,.0f} MiB, report.html + result.glb {s['report'] + s['glb']:.1f} MB. ")
         if backend != "fcl":
             for t, s in measured:
@@ -461,10 +465,11 @@ def section(rows, references, args, command, exe):
            "",
            "Planning is `result.json`'s `timing.total`; setup (`timing.setup`: the manikin, the scene geometry and "
            "the plugins, the collision backend's BVHs or trimesh data among them; the study and its mesh files are "
-           "read before it) and the sphere path are part of it. The whole process is the wall time of `narrowgap run`; writing etc. is the whole process minus "
-           "planning, so it includes start-up, reading the study and loading its meshes, and writing the "
-           "result folder, which itself asks the collision backend for the returned motion's distances again "
-           "(trajectory.csv, result.json, the report's clearances). Peak is the maximum resident set size from "
+           "read before it) and the sphere path are part of it. The whole process is the wall time of `narrowgap run`. Writing is the time to write the result "
+           "folder, as the run's summary gives it (`result DIR (written in ... s)`): it asks the collision "
+           "backend for the returned motion's distances again (trajectory.csv, result.json, the report's "
+           "clearances) and draws the report's scene. Start-up, reading is the rest of the whole process: "
+           "the process starting, reading the study and loading its meshes, and ending. Peak is the maximum resident set size from "
            "`/usr/bin/time -v`; MB are 10^6 bytes. The fcl rows run with an empty cache of mesh trees "
            "(`NARROWGAP_CACHE`, docs/collision_fcl.md): each builds its trees and writes them for the next run (on a thread of its own, while it plans); "
            "the rows marked warm cache read the files a run before them wrote. Transparent huge pages: "

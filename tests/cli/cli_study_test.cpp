@@ -108,6 +108,18 @@ TEST(CliStudy, RunWritesToOutAndItsExitStatusMatchesTheResult) {
   EXPECT_EQ(result.at("study").get<std::string>(), "engine_bay_pipes");
 }
 
+// Without --quiet, the summary ends with the result folder and the time it
+// took to write it (the planning stages are in result.json's timing; the
+// writing cannot be, result.json being one of the files written).
+TEST(CliStudy, TheSummaryNamesTheResultFolderAndTheTimeToWriteIt) {
+  ScratchDir dir;
+  const fs::path out = dir.path() / "result";
+  const CliResult r = runCli({"run", defaultStudy().string(), "--out", out.string(), "--set",
+                              "parameters.theta_step=15", "--set", "parameters.n1=4", "--set", "parameters.n2=40"});
+  ASSERT_TRUE(r.status == 0 || r.status == 3) << r.status << ": " << r.output;
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("result +[^\n]*result \\(written in [0-9]+\\.[0-9]{3} s\\)\n"));
+}
+
 // A sphere path the planner's time limit cut is no verdict on the gap: its
 // own exit status (4), status "error" with the reason, never "no_plan". The
 // slot's route needs a search (the straight way is blocked by the panel),

@@ -87,7 +87,7 @@ bool betterPlan(const HandPlan& a, const HandPlan& b) {
 }
 
 void printSummary(std::ostream& log, const Study& study, const PreparedStudy& prepared, const RunRecord& record,
-                  const std::filesystem::path& dir) {
+                  const std::filesystem::path& dir, double write_s) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(1);
   s << "study     " << study.name << "\n";
@@ -105,7 +105,7 @@ void printSummary(std::ostream& log, const Study& study, const PreparedStudy& pr
   }
   s << std::setprecision(3) << "time     ";
   for (const auto& [stage, seconds] : record.timing_s) s << " " << stage << " " << seconds << " s;";
-  s << "\nresult    " << dir.string() << "\n";
+  s << "\nresult    " << dir.string() << " (written in " << write_s << " s)\n";
   log << s.str() << std::flush;
 }
 
@@ -250,8 +250,9 @@ RunOutcome runStudy(const Study& study, const PluginRegistry& registry, const Ru
   record.timing_s["total"] = secondsSince(start);
 
   throwIfInterrupted("the last stage");
+  const Clock::time_point write_start = Clock::now();
   writeResultFolder(settings.output_dir, study, prepared, record, settings.force);
-  if (log) printSummary(*log, study, prepared, record, settings.output_dir);
+  if (log) printSummary(*log, study, prepared, record, settings.output_dir, secondsSince(write_start));
   const RunStatus status = success ? RunStatus::kSuccess : cut ? RunStatus::kTimeLimit : RunStatus::kNoPlan;
   return RunOutcome{status, record.reason, settings.output_dir};
 }
