@@ -369,8 +369,15 @@ CacheWriter::~CacheWriter() {
 void CacheWriter::write(std::filesystem::path file, std::shared_ptr<const MeshObstacle> obstacle, std::uint64_t key) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (!thread_.joinable()) {
+      try {
+        thread_ = std::thread([this] { run(); });
+      } catch (const std::system_error&) {
+        // No thread to be had: the file is skipped, as when the folder cannot be written.
+        return;
+      }
+    }
     jobs_.push_back({std::move(file), std::move(obstacle), key});
-    if (!thread_.joinable()) thread_ = std::thread([this] { run(); });
   }
   wake_.notify_one();
 }
