@@ -80,7 +80,9 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
   }
 
   model_ = std::make_shared<MeshModel>();
-  model_->bv_fitter = std::make_shared<RssFitter>();
+  auto fitter = std::make_shared<RssFitter>();
+  model_->bv_fitter = fitter;
+  model_->bv_splitter = std::make_shared<RssSplitter>(fitter);
   std::vector<fcl::Vector3d> points(vertices_.begin(), vertices_.end());
   std::vector<fcl::Triangle> tris;
   tris.reserve(triangles_.size());

@@ -86,14 +86,17 @@ fcl::RSSd RssFitter::fit(unsigned int* primitives, int count) {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 hi = -lo;
   double scale = 1.0;
+  double sum_x = 0.0;
   for (int i = 0; i < count; ++i) {
     for (int k = 0; k < 3; ++k) {
       const Vec3 p = axes.transpose() * corner(i, k);
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
+      sum_x += p.x();
       scale = std::max(scale, corner(i, k).cwiseAbs().maxCoeff());
     }
   }
+  last_mean_ = sum_x / (3.0 * count);
   const double r = 0.5 * (hi.z() - lo.z());
   const double mid = 0.5 * (lo.z() + hi.z());
   if (count > 1 && count <= kDrawInMax && r > 0.0) {

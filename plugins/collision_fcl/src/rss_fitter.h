@@ -19,12 +19,20 @@
 #pragma once
 
 #include <fcl/geometry/bvh/detail/BV_fitter_base.h>
+#include <fcl/geometry/bvh/detail/BV_splitter_base.h>
 #include <fcl/math/bv/RSS.h>
+
+#include <memory>
+#include <utility>
 
 namespace narrowgap::collision_fcl {
 
 class RssFitter final : public fcl::detail::BVFitterBase<fcl::RSSd> {
  public:
+  // The mean of the last fitted node's vertices along its first axis (FCL's
+  // split value, computed in the fit's own pass over the vertices).
+  double lastMean() const { return last_mean_; }
+
   void set(fcl::Vector3d* vertices, fcl::Triangle* triangles, fcl::BVHModelType type) override;
   void set(fcl::Vector3d* vertices, fcl::Vector3d* previous, fcl::Triangle* triangles, fcl::BVHModelType type) override;
   fcl::RSSd fit(unsigned int* primitives, int count) override;
@@ -33,6 +41,28 @@ class RssFitter final : public fcl::detail::BVFitterBase<fcl::RSSd> {
  private:
   const fcl::Vector3d* vertices_ = nullptr;
   const fcl::Triangle* triangles_ = nullptr;
+  double last_mean_ = 0.0;
+};
+
+// FCL's split rule for RSS (the mean of the triangles' centroids along the
+// node's first axis; a centroid above it goes right), with the mean taken
+// from the fitter, which FCL calls on the same node just before: one pass
+// over the node's vertices instead of two.
+class RssSplitter final : public fcl::detail::BVSplitterBase<fcl::RSSd> {
+ public:
+  explicit RssSplitter(std::shared_ptr<const RssFitter> fitter) : fitter_(std::move(fitter)) {}
+  void set(fcl::Vector3d* /*vertices*/, fcl::Triangle* /*triangles*/, fcl::BVHModelType /*type*/) override {}
+  void computeRule(const fcl::RSSd& bv, unsigned int* /*primitives*/, int /*count*/) override {
+    axis_ = bv.axis.col(0);
+    value_ = fitter_->lastMean();
+  }
+  bool apply(const fcl::Vector3d& q) const override { return axis_.dot(q) > value_; }
+  void clear() override {}
+
+ private:
+  std::shared_ptr<const RssFitter> fitter_;
+  fcl::Vector3d axis_ = fcl::Vector3d::UnitX();
+  double value_ = 0.0;
 };
 
 }  // namespace narrowgap::collision_fcl

@@ -1,5 +1,5 @@
-// The fcl backend's RssFitter (plugins/collision_fcl/src/rss_fitter.h),
-// compiled into the test: every node of a tree FCL builds with it holds
+// The fcl backend's RssFitter and RssSplitter (plugins/collision_fcl/src/rss_fitter.h),
+// compiled into the test: every node of a tree FCL builds with them holds
 // every vertex of every triangle below it, on a torus (curved, big enough
 // for sampled axes), a flat grid (zero radii) and a soup with degenerate
 // triangles.
@@ -30,7 +30,9 @@ double pointRssDistance(const Vector3d& p, const fcl::RSSd& rss) {
 
 std::shared_ptr<Model> build(const TriangleMesh& mesh) {
   auto model = std::make_shared<Model>();
-  model->bv_fitter = std::make_shared<RssFitter>();
+  auto fitter = std::make_shared<RssFitter>();
+  model->bv_fitter = fitter;
+  model->bv_splitter = std::make_shared<RssSplitter>(fitter);  // as MeshObstacle builds
   std::vector<fcl::Vector3d> points(mesh.vertices_mm.begin(), mesh.vertices_mm.end());
   std::vector<fcl::Triangle> triangles;
   for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
