@@ -367,19 +367,19 @@ CacheWriter::~CacheWriter() {
 }
 
 void CacheWriter::write(std::filesystem::path file, std::shared_ptr<const MeshObstacle> obstacle, std::uint64_t key) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!thread_.joinable()) {
-      try {
-        thread_ = std::thread([this] { run(); });
-      } catch (const std::system_error&) {
-        // No thread to be had: the file is skipped, as when the folder cannot be written.
-        return;
-      }
-    }
-    jobs_.push_back({std::move(file), std::move(obstacle), key});
+  std::lock_guard<std::mutex> lock(mutex_);
+  jobs_.push_back({std::move(file), std::move(obstacle), key});
+}
+
+void CacheWriter::start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (thread_.joinable() || jobs_.empty()) return;
+  try {
+    thread_ = std::thread([this] { run(); });
+  } catch (const std::system_error&) {
+    // No thread to be had: the files are skipped, as when the folder cannot be written.
+    jobs_.clear();
   }
-  wake_.notify_one();
 }
 
 void CacheWriter::run() {

@@ -53,8 +53,12 @@ class CacheWriter {
   CacheWriter(const CacheWriter&) = delete;
   CacheWriter& operator=(const CacheWriter&) = delete;
 
-  // Thread-safe; the obstacle is immutable and kept alive until written.
+  // Queues a file (thread-safe); the obstacle is immutable and kept alive until written.
   void write(std::filesystem::path file, std::shared_ptr<const MeshObstacle> obstacle, std::uint64_t key);
+  // Starts writing the queued files; called once every tree is built, so
+  // that the writing overlaps the planning, not the other meshes' build.
+  // Files still queued when the writer is destroyed unstarted are dropped.
+  void start();
 
  private:
   struct Job {
@@ -68,7 +72,7 @@ class CacheWriter {
   std::condition_variable wake_;
   std::deque<Job> jobs_;
   bool done_ = false;
-  std::thread thread_;  // started by the first write
+  std::thread thread_;  // started by start()
 };
 
 // The mesh's obstacle from the cache when a valid file holds it, else built

@@ -179,6 +179,7 @@ std::shared_ptr<const WorldModel> buildModel(const CollisionSetup& setup, const 
   model->self_pairs = setup.body->self_pairs;
   indexSelfPairs(*model);
   model->tree = ObstacleTree(boxes);
+  model->cache_writer->start();  // the trees are built: their files go to disk while the run plans
   return model;
 }
 
