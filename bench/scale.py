@@ -322,6 +322,21 @@ def make_variant(study, obstacles, base_dir, study_dir, k, folder, volumes):
 
 # --- running --------------------------------------------------------------------------------------------
 
+def settle(drop):
+    """Before each run: the files of the runs before it (result folders, cache files of hundreds of MB)
+    written back, and before a cold run also dropped from the page cache when we may (root), so that it
+    does not pay for its predecessors' writeback. A warm run keeps the cache file it reads in memory,
+    as the second run of a scene finds it."""
+    os.sync()
+    if not drop:
+        return
+    try:
+        with open("/proc/sys/vm/drop_caches", "w") as f:
+            f.write("3\n")
+    except OSError:
+        pass
+
+
 def run_once(exe, study_path, out, backend, sets, cache="off"):
     """One `narrowgap run`; `cache` is NARROWGAP_CACHE for it (the fcl backend's cache of mesh trees)."""
     import json
@@ -472,6 +487,9 @@ def section(rows, references, args, command, exe):
            "the process starting, reading the study and loading its meshes, and ending. Peak is the maximum resident set size from "
            "`/usr/bin/time -v`; MB are 10^6 bytes. The fcl rows run with an empty cache of mesh trees "
            "(`NARROWGAP_CACHE`, docs/collision_fcl.md): each builds its trees and writes them for the next run (on a thread of its own, while it plans); "
+           "before every run the page cache is written back, and before a cold one, as root, dropped "
+           "(`/proc/sys/vm/drop_caches`), so that it does not pay for the writeback of the files the runs before it "
+           "wrote (a warm run finds its cache file in memory, as the second run of a scene does); "
            "the rows marked warm cache read the files a run before them wrote. Transparent huge pages: "
            f"{huge_pages()} (narrowgap asks glibc for them where the kernel gives them on request; "
            "`NARROWGAP_HUGEPAGES=0` turns that off, README \"Performance\").",
@@ -593,6 +611,7 @@ def main():
                     results = []
                     for i in range(runs):
                         cold = os.path.join(work, "cache", f"{backend}-k{k}-cold-{i}")
+                        settle(drop=mode == "cold")
                         r = run_once(exe, path, out, backend, args.sets, cache=warm if mode == "warm" else cold)
                         shutil.rmtree(cold, ignore_errors=True)
                         print(f"{label} k = {k} run {i + 1}/{runs}: {r['result']['status']}, planning "
