@@ -23,7 +23,9 @@ per backend too, for its plan (`--no-reference` skips it).
                            [--set KEY=VALUE ...]
 
 Needs python3-yaml (Debian package) and /usr/bin/time (package time) for the
-peak memory.
+peak memory. Run as root, it drops the machine's page cache before each cold
+run (`/proc/sys/vm/drop_caches`: every process's cached files, not only
+ours, are read from disk again afterwards); as another user it only syncs.
 """
 import argparse
 import datetime
