@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "narrowgap/closest_points.h"
+
 namespace narrowgap::collision_ode {
 namespace {
 
@@ -43,43 +45,6 @@ Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
   return a + (vb * denom) * ab + (vc * denom) * ac;
 }
 
-// The squared distance between segments [p1, q1] and [p2, q2], and the
-// parameter s of the nearest point on the first (Ericson 5.1.9).
-double segmentSegment(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2, double* s_out) {
-  const Vec3 d1 = q1 - p1;
-  const Vec3 d2 = q2 - p2;
-  const Vec3 r = p1 - p2;
-  const double a = d1.squaredNorm();
-  const double e = d2.squaredNorm();
-  const double f = d2.dot(r);
-  double s = 0.0;
-  double t = 0.0;
-  if (a <= 0.0 && e <= 0.0) {
-    // two points
-  } else if (a <= 0.0) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 0.0) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2);
-      const double denom = a * e - b * b;
-      s = denom > 0.0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  *s_out = s;
-  return ((p1 + s * d1) - (p2 + t * d2)).squaredNorm();
-}
-
 }  // namespace
 
 SegmentNearest segmentTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -110,11 +75,10 @@ SegmentNearest segmentTriangle(const Vec3& p, const Vec3& q, const Vec3& a, cons
   }
   const std::array<std::pair<const Vec3*, const Vec3*>, 3> edges{{{&a, &b}, {&b, &c}, {&c, &a}}};
   for (const auto& [e0, e1] : edges) {
-    double s = 0.0;
-    const double sq = segmentSegment(p, q, *e0, *e1, &s);
-    if (sq < best_sq) {
-      best_sq = sq;
-      best_t = s;
+    const SegmentClosestPoints c = closestPointsOfSegments(p, q, *e0, *e1);
+    if (c.distance_sq < best_sq) {
+      best_sq = c.distance_sq;
+      best_t = c.s;
     }
   }
   return {std::sqrt(best_sq), best_t, -1};
