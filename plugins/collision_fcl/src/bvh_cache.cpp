@@ -358,11 +358,6 @@ BvhCacheSettings bvhCacheSettings(bool enabled, std::size_t min_triangles) {
 }
 
 CacheWriter::~CacheWriter() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    done_ = true;
-  }
-  wake_.notify_all();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -375,29 +370,19 @@ void CacheWriter::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (thread_.joinable() || jobs_.empty()) return;
   try {
-    thread_ = std::thread([this] { run(); });
+    thread_ = std::thread([jobs = std::move(jobs_)] {
+      for (const Job& job : jobs) {
+        try {
+          MeshObstacleFile::write(job.file, *job.obstacle, job.key);
+        } catch (...) {
+          // A cache that cannot be written means no caching, never an error (write removes its scratch file).
+        }
+      }
+    });
   } catch (const std::system_error&) {
     // No thread to be had: the files are skipped, as when the folder cannot be written.
-    jobs_.clear();
   }
-}
-
-void CacheWriter::run() {
-  for (;;) {
-    Job job;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [this] { return done_ || !jobs_.empty(); });
-      if (jobs_.empty()) return;  // done, and nothing left
-      job = std::move(jobs_.front());
-      jobs_.pop_front();
-    }
-    try {
-      MeshObstacleFile::write(job.file, *job.obstacle, job.key);
-    } catch (...) {
-      // A cache that cannot be written means no caching, never an error (write removes its scratch file).
-    }
-  }
+  jobs_.clear();
 }
 
 std::shared_ptr<const MeshObstacle> loadOrBuildMeshObstacle(const TriangleMesh& mesh, const BvhCacheSettings& cache,

@@ -19,14 +19,13 @@
 // nothing; a folder that cannot be written means no caching, never an error.
 #pragma once
 
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "mesh_obstacle.h"
 
@@ -55,9 +54,10 @@ class CacheWriter {
 
   // Queues a file (thread-safe); the obstacle is immutable and kept alive until written.
   void write(std::filesystem::path file, std::shared_ptr<const MeshObstacle> obstacle, std::uint64_t key);
-  // Starts writing the queued files; called once every tree is built, so
-  // that the writing overlaps the planning, not the other meshes' build.
-  // Files still queued when the writer is destroyed unstarted are dropped.
+  // Writes the queued files, on the writer's thread, in the order queued;
+  // called once, when every tree is built, so that the writing overlaps the
+  // planning, not the other meshes' build. Files queued after it, or still
+  // queued when the writer is destroyed unstarted, are dropped.
   void start();
 
  private:
@@ -66,12 +66,9 @@ class CacheWriter {
     std::shared_ptr<const MeshObstacle> obstacle;
     std::uint64_t key = 0;
   };
-  void run();
 
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::deque<Job> jobs_;
-  bool done_ = false;
+  std::mutex mutex_;  // guards jobs_ (the builds queue from several threads) and thread_
+  std::vector<Job> jobs_;
   std::thread thread_;  // started by start()
 };
 
