@@ -43,7 +43,6 @@ OdeMesh::OdeMesh(const TriangleMesh& mesh) {
   for (const auto& t : mesh.triangles) {
     for (int k : {0, 2, 1}) two_sided_indices_.push_back(static_cast<dTriIndex>(t[k]));
   }
-  triangle_count_ = static_cast<int>(mesh.triangles.size());
   tree_ = MeshTree(mesh);  // the indices and vertices are checked
   // Closed: every undirected edge is a side of exactly two triangles.
   std::sort(edges.begin(), edges.end());

@@ -33,7 +33,7 @@ class OdeMesh {
   dTriMeshDataID twoSided() const { return two_sided_; }
   bool closed() const { return closed_; }
   // The mesh's triangles; the trimesh's triangle i + triangleCount() is triangle i reversed.
-  int triangleCount() const { return triangle_count_; }
+  int triangleCount() const { return static_cast<int>(two_sided_indices_.size() / 6); }
   const MeshTree& tree() const { return tree_; }
   // A vertex, in the mesh frame: a point on the surface, for upper bounds.
   const Eigen::Vector3d& anyVertex() const { return any_vertex_; }
@@ -47,7 +47,6 @@ class OdeMesh {
   std::vector<dTriIndex> two_sided_indices_;
   dTriMeshDataID two_sided_ = nullptr;
   bool closed_ = false;
-  int triangle_count_ = 0;
   MeshTree tree_;
   Eigen::Vector3d any_vertex_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d box_min_ = Eigen::Vector3d::Zero();
