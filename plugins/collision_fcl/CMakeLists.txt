@@ -5,7 +5,7 @@ narrowgap_add_plugin(collision_fcl
   SOURCES
     src/options.cpp
     src/closest_points.cpp
-    src/rss_fitter.cpp
+    src/rss_tree.cpp
     src/mesh_obstacle.cpp
     src/bvh_cache.cpp
     src/obstacle_tree.cpp

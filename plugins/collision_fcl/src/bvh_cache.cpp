@@ -14,45 +14,14 @@
 #include <type_traits>
 #include <vector>
 
-namespace narrowgap::collision_fcl {
-struct BvhAccess {};
-}  // namespace narrowgap::collision_fcl
-
-// FCL keeps a tree's nodes private; its one friend is this template, whose
-// specialisation for our tag type reads and fills them (FCL 0.7's layout:
-// the key holds FCL's version, so another FCL never reads these files).
-template <>
-struct fcl::MakeParentRelativeRecurseImpl<double, narrowgap::collision_fcl::BvhAccess> {
-  using Model = fcl::BVHModel<fcl::RSSd>;
-  static int nodeCount(const Model& m) { return m.num_bvs; }
-  static const fcl::BVNode<fcl::RSSd>* nodes(const Model& m) { return m.bvs; }
-  static const unsigned* primitives(const Model& m) { return m.primitive_indices; }
-  // A processed model of nv vertices, nt triangles and nb nodes, its arrays
-  // allocated as endModel() allocates them, for the caller to fill.
-  static void allocate(Model& m, int nv, int nt, int nb) {
-    m.vertices = new fcl::Vector3d[nv];
-    m.tri_indices = new fcl::Triangle[nt];
-    m.bvs = new fcl::BVNode<fcl::RSSd>[2 * nt - 1];
-    m.primitive_indices = new unsigned[2 * nt - 1];
-    m.num_vertices = m.num_vertices_allocated = nv;
-    m.num_tris = m.num_tris_allocated = nt;
-    m.num_bvs_allocated = 2 * nt - 1;
-    m.num_bvs = nb;
-    m.num_vertex_updated = 0;
-    m.build_state = fcl::BVH_BUILD_STATE_PROCESSED;
-  }
-  static fcl::BVNode<fcl::RSSd>* nodes(Model& m) { return m.bvs; }
-  static unsigned* primitives(Model& m) { return m.primitive_indices; }
-};
+#include "bvh_access.h"
 
 namespace narrowgap::collision_fcl {
-
-using Access = fcl::MakeParentRelativeRecurseImpl<double, BvhAccess>;
 
 // What a cache file holds, in order, each as raw native values:
 //   header; vertices (nv x 3 double); triangles (nt x 3 int32);
 //   face normals (nt x 3); vertex normals (nv x 3, when oriented);
-//   edge normals (nt x 9, when oriented); nodes (nb x (15 double, 3 int32));
+//   neighbours (nt x 3 int32, when oriented); nodes (nb x (15 double, 3 int32));
 //   primitive order (nt x uint32); checksum (uint64) of everything before it.
 class MeshObstacleFile {
  public:
@@ -68,7 +37,8 @@ class MeshObstacleFile {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'G', 'F', 'C', 'L', 'B', 'V', 'H'};
-constexpr std::uint32_t kFormat = 3;  // 2: trees fitted by RssFitter; 3: drawn in, nodes hashed by blocks
+constexpr std::uint32_t kFormat = 4;  // 2: trees fitted by RssFitter; 3: drawn in, nodes hashed by blocks;
+                                      // 4: built by buildRssTree, neighbours for edge normals
 constexpr std::uint32_t kByteOrder = 0x01020304;
 constexpr std::size_t kNodeBytes = 15 * sizeof(double) + 3 * sizeof(std::int32_t);
 constexpr int kNodesPerBlock = 4096;  // nodes read and written (and hashed) at a time
@@ -199,7 +169,7 @@ void unpackNode(const unsigned char* bytes, fcl::BVNode<fcl::RSSd>& n) {
 std::uintmax_t expectedSize(const Header& h) {
   const std::uintmax_t nv = h.vertices, nt = h.triangles;
   std::uintmax_t size = sizeof(Header) + nv * sizeof(Vec3) + nt * sizeof(Eigen::Vector3i) + nt * sizeof(Vec3);
-  if (h.oriented) size += nv * sizeof(Vec3) + nt * 3 * sizeof(Vec3);
+  if (h.oriented) size += nv * sizeof(Vec3) + nt * sizeof(Eigen::Vector3i);
   return size + h.nodes * kNodeBytes + nt * sizeof(std::uint32_t) + sizeof(std::uint64_t);
 }
 
@@ -248,25 +218,28 @@ bool MeshObstacleFile::fill(const std::filesystem::path& file, const TriangleMes
   if (!r.get(out->face_normals_.data(), nt)) return false;
   if (h.oriented) {
     out->vertex_normals_.resize(nv);
-    out->edge_normals_.resize(nt);
-    if (!r.get(out->vertex_normals_.data(), nv) || !r.get(out->edge_normals_.data(), nt)) return false;
+    out->neighbours_.resize(nt);
+    if (!r.get(out->vertex_normals_.data(), nv) || !r.get(out->neighbours_.data(), nt)) return false;
   }
   auto model = std::make_shared<MeshModel>();
   const int nb = static_cast<int>(h.nodes);
-  Access::allocate(*model, static_cast<int>(nv), static_cast<int>(nt), nb);
+  BvhArrays::allocate(*model, static_cast<int>(nv), static_cast<int>(nt), nb);
   std::vector<unsigned char> block(kNodesPerBlock * kNodeBytes);
   for (int first = 0; first < nb; first += kNodesPerBlock) {
     const int count = std::min(kNodesPerBlock, nb - first);
     if (!r.get(block.data(), static_cast<std::size_t>(count) * kNodeBytes)) return false;
-    for (int i = 0; i < count; ++i) unpackNode(&block[i * kNodeBytes], Access::nodes(*model)[first + i]);
+    for (int i = 0; i < count; ++i) unpackNode(&block[i * kNodeBytes], BvhArrays::nodes(*model)[first + i]);
   }
-  if (!r.get(Access::primitives(*model), nt)) return false;
+  if (!r.get(BvhArrays::primitives(*model), nt)) return false;
   const std::uint64_t checksum = r.checksum();
   std::uint64_t stored = 0;
   if (!in.read(reinterpret_cast<char*>(&stored), sizeof(stored)) || stored != checksum) return false;
-  if (!nodesInRange(Access::nodes(*model), nb, static_cast<int>(nt))) return false;
+  if (!nodesInRange(BvhArrays::nodes(*model), nb, static_cast<int>(nt))) return false;
   for (std::size_t i = 0; i < nt; ++i) {
-    if (Access::primitives(*model)[i] >= nt) return false;
+    if (BvhArrays::primitives(*model)[i] >= nt) return false;
+  }
+  for (const Eigen::Vector3i& n : out->neighbours_) {
+    if ((n.array() < 0).any() || (n.array() >= static_cast<int>(nt)).any()) return false;
   }
   for (std::size_t i = 0; i < nv; ++i) model->vertices[i] = out->vertices_[i];
   for (std::size_t i = 0; i < nt; ++i) {
@@ -299,7 +272,7 @@ void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstac
     h.key = key;
     h.vertices = o.vertices_.size();
     h.triangles = o.triangles_.size();
-    h.nodes = static_cast<std::uint64_t>(Access::nodeCount(*o.model_));
+    h.nodes = static_cast<std::uint64_t>(BvhArrays::nodeCount(*o.model_));
     h.closed = o.closed_ ? 1 : 0;
     h.oriented = o.oriented_ ? 1 : 0;
     for (int i = 0; i < 3; ++i) {
@@ -313,9 +286,9 @@ void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstac
     w.put(o.face_normals_.data(), o.face_normals_.size());
     if (o.oriented_) {
       w.put(o.vertex_normals_.data(), o.vertex_normals_.size());
-      w.put(o.edge_normals_.data(), o.edge_normals_.size());
+      w.put(o.neighbours_.data(), o.neighbours_.size());
     }
-    const fcl::BVNode<fcl::RSSd>* nodes = Access::nodes(*o.model_);
+    const fcl::BVNode<fcl::RSSd>* nodes = BvhArrays::nodes(*o.model_);
     std::vector<unsigned char> block(kNodesPerBlock * kNodeBytes);
     const int nb = static_cast<int>(h.nodes);
     for (int first = 0; first < nb; first += kNodesPerBlock) {
@@ -323,7 +296,7 @@ void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstac
       for (int i = 0; i < count; ++i) packNode(nodes[first + i], &block[i * kNodeBytes]);
       w.put(block.data(), static_cast<std::size_t>(count) * kNodeBytes);
     }
-    w.put(Access::primitives(*o.model_), o.triangles_.size());
+    w.put(BvhArrays::primitives(*o.model_), o.triangles_.size());
     const std::uint64_t checksum = w.checksum();
     out.write(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
     out.close();

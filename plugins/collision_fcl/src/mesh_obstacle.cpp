@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "rss_fitter.h"
+#include "rss_tree.h"
 
 namespace narrowgap::collision_fcl {
 namespace {
@@ -80,17 +80,7 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
   }
 
   model_ = std::make_shared<MeshModel>();
-  auto fitter = std::make_shared<RssFitter>(vertices_, triangles_);
-  model_->bv_fitter = fitter;
-  model_->bv_splitter = std::make_shared<RssSplitter>(fitter);
-  std::vector<fcl::Triangle> tris;
-  tris.reserve(triangles_.size());
-  for (const auto& t : triangles_) tris.emplace_back(t[0], t[1], t[2]);
-  if (model_->beginModel(static_cast<int>(tris.size()), nv) != fcl::BVH_OK ||
-      model_->addSubModel(vertices_, tris) != fcl::BVH_OK || model_->endModel() != fcl::BVH_OK) {
-    throw std::runtime_error("FCL could not build the BVH of mesh " + mesh.source);
-  }
-  model_->computeLocalAABB();
+  buildRssTree(vertices_, triangles_, model_.get());
 
   // Topology: closed when every edge has two triangles, oriented when they
   // run along it in opposite directions. The edges' uses (triangle * 3 +
@@ -151,12 +141,11 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
         vertex_normals_[t[k]] += angle * face_normals_[i];
       }
     }
-    edge_normals_.resize(triangles_.size());
+    neighbours_.resize(triangles_.size());
     for (std::size_t e = 0; e < edge_uses.size(); e += 2) {
       const int u0 = edge_uses[e].second, u1 = edge_uses[e + 1].second;
-      const Vec3 n = face_normals_[u0 / 3] + face_normals_[u1 / 3];
-      edge_normals_[u0 / 3][u0 % 3] = n;
-      edge_normals_[u1 / 3][u1 % 3] = n;
+      neighbours_[u0 / 3][u0 % 3] = u1 / 3;
+      neighbours_[u1 / 3][u1 % 3] = u0 / 3;
     }
   }
 }
@@ -258,13 +247,13 @@ Vec3 MeshObstacle::pseudoNormal(int triangle, const Vec3& p) const {
         n = vertex_normals_[t[2]];
         break;
       case TriangleFeature::kEdgeAB:
-        n = edge_normals_[triangle][0];
+        n += face_normals_[neighbours_[triangle][0]];
         break;
       case TriangleFeature::kEdgeBC:
-        n = edge_normals_[triangle][1];
+        n += face_normals_[neighbours_[triangle][1]];
         break;
       case TriangleFeature::kEdgeCA:
-        n = edge_normals_[triangle][2];
+        n += face_normals_[neighbours_[triangle][2]];
         break;
     }
   }

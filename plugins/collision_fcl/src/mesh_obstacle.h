@@ -21,7 +21,6 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/RSS.h>
 
-#include <array>
 #include <limits>
 #include <memory>
 #include <span>
@@ -120,7 +119,9 @@ class MeshObstacle {
   std::vector<Eigen::Vector3i> triangles_;
   std::vector<Vec3> face_normals_;
   std::vector<Vec3> vertex_normals_;
-  std::vector<std::array<Vec3, 3>> edge_normals_;  // per triangle: edges ab, bc, ca
+  // Per triangle, the triangle across each of its edges ab, bc, ca (when
+  // oriented): an edge's pseudo-normal is the sum of its two faces' normals.
+  std::vector<Eigen::Vector3i> neighbours_;
   Vec3 box_min_ = Vec3::Zero();
   Vec3 box_max_ = Vec3::Zero();
   bool closed_ = false;

@@ -11,11 +11,11 @@ target_compile_definitions(collision_fcl_test PRIVATE
   NARROWGAP_FCL_PLUGIN_FILE="$<TARGET_FILE:narrowgap_collision_fcl>")
 add_dependencies(collision_fcl_test narrowgap_collision_fcl)
 
-# The plugin's own RSS fitter, compiled in (it is internal to the plugin).
-narrowgap_add_test(collision_fcl_rss_fitter_test
+# The plugin's own tree builder, compiled in (it is internal to the plugin).
+narrowgap_add_test(collision_fcl_rss_tree_test
   SOURCES
-    rss_fitter_test.cpp
-    ${PROJECT_SOURCE_DIR}/plugins/collision_fcl/src/rss_fitter.cpp
+    rss_tree_test.cpp
+    ${PROJECT_SOURCE_DIR}/plugins/collision_fcl/src/rss_tree.cpp
   LIBRARIES narrowgap::conformance_collision fcl
   LABELS plugin collision)
-target_include_directories(collision_fcl_rss_fitter_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/collision_fcl/src)
+target_include_directories(collision_fcl_rss_tree_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/collision_fcl/src)

@@ -23,12 +23,13 @@ using namespace report_assets;
 void appendScriptSafeJson(std::string& out, const nlohmann::json& j) {
   const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   out.reserve(out.size() + text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/')
-      out += "<\\";
-    else
-      out += text[i];
+  std::size_t from = 0;
+  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", from)) {
+    out.append(text, from, at - from);
+    out += "<\\/";
+    from = at + 2;
   }
+  out.append(text, from, std::string::npos);
 }
 
 constexpr std::string_view kDataOpen = "<script type=\"application/json\" id=\"narrowgap-data\">";

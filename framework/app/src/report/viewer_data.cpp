@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/report/tessellation.h"
@@ -26,7 +27,10 @@ json surfaceJson(const SurfaceMesh& m) {
   for (const auto& p : m.positions_mm)
     for (int c = 0; c < 3; ++c) positions.push_back(round(p[c], 0.01));
   for (std::uint32_t i : m.indices) indices.push_back(i);
-  return {{"positions", positions}, {"indices", indices}};
+  json out = json::object();
+  out["positions"] = std::move(positions);
+  out["indices"] = std::move(indices);
+  return out;
 }
 
 json matrixJson(const Eigen::Isometry3d& X) {
@@ -58,7 +62,7 @@ json motionJson(const ViewerContent& c, const ViewerMotion& motion) {
       for (int i = 0; i < 3; ++i) pose.push_back(round(X.translation()[i], 0.01));
       for (double v : {r.x(), r.y(), r.z(), r.w()}) pose.push_back(round(v, 1e-6));
     }
-    poses.push_back(pose);
+    poses.push_back(std::move(pose));
     const Eigen::Vector3d tip = data.X_WF[model.hand(c.side).end_effector].translation();
     fingertip.push_back({round(tip.x(), 0.01), round(tip.y(), 0.01), round(tip.z(), 0.01)});
     if (c.world) {
@@ -75,15 +79,17 @@ json motionJson(const ViewerContent& c, const ViewerMotion& motion) {
         row[d.shape] = round(d.distance_mm, 0.01);
         low = std::min(low, d.distance_mm);
       }
-      clearance.push_back(row);
+      clearance.push_back(std::move(row));
       least.push_back(std::isfinite(low) ? json(round(low, 0.01)) : json(nullptr));
     }
   }
-  return {{"label", motion.label},
-          {"poses", poses},
-          {"clearance", clearance},
-          {"least_clearance", least},
-          {"fingertip", fingertip}};
+  json out = json::object();
+  out["label"] = motion.label;
+  out["poses"] = std::move(poses);
+  out["clearance"] = std::move(clearance);
+  out["least_clearance"] = std::move(least);
+  out["fingertip"] = std::move(fingertip);
+  return out;
 }
 
 }  // namespace
@@ -97,7 +103,7 @@ json viewerJson(const ViewerContent& c) {
     entry["name"] = o.name;
     entry["shape"] = shapeTypeName(o.shape.type);
     entry["matrix"] = matrixJson(o.X_WO);
-    obstacles.push_back(entry);
+    obstacles.push_back(std::move(entry));
   }
   json shapes = json::array();
   for (std::size_t s = 0; s < c.model->body.shapes.size(); ++s) {
@@ -106,7 +112,7 @@ json viewerJson(const ViewerContent& c) {
     entry["link"] = shape.link_name;
     entry["shape"] = shapeTypeName(shape.shape.type);
     entry["hand"] = isHandShape(*c.model, static_cast<int>(s));
-    shapes.push_back(entry);
+    shapes.push_back(std::move(entry));
   }
   json motions = json::array();
   for (const ViewerMotion& m : c.motions) {
@@ -117,12 +123,15 @@ json viewerJson(const ViewerContent& c) {
   }
   json path = json::array();
   for (const auto& p : c.path_W) path.push_back({round(p.x(), 0.01), round(p.y(), 0.01), round(p.z(), 0.01)});
-  json out = {{"obstacles", obstacles},
-              {"shapes", shapes},
-              {"motions", motions},
-              {"path", path},
-              {"clearance_cutoff", kViewerClearanceCutoffMm},
-              {"gap", nullptr}};
+  // Moved in, not listed: an initializer list would copy the scene's
+  // surfaces, most of the page.
+  json out = json::object();
+  out["obstacles"] = std::move(obstacles);
+  out["shapes"] = std::move(shapes);
+  out["motions"] = std::move(motions);
+  out["path"] = std::move(path);
+  out["clearance_cutoff"] = kViewerClearanceCutoffMm;
+  out["gap"] = nullptr;
   if (c.gap) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.linear() = rotationFromRpyDeg(c.gap->rpy_deg);

@@ -1,9 +1,10 @@
-// The fcl backend's RssFitter and RssSplitter (plugins/collision_fcl/src/rss_fitter.h),
-// compiled into the test: every node of a tree FCL builds with them holds
-// every vertex of every triangle below it, on a torus (curved, big enough
-// for sampled axes), a flat grid (zero radii) and a soup with degenerate
-// triangles.
-#include "rss_fitter.h"
+// The fcl backend's tree builder (plugins/collision_fcl/src/rss_tree.h),
+// compiled into the test: the tree is laid out as FCL's traversals read it
+// (2n - 1 nodes, children side by side, each triangle in one leaf, a node's
+// primitives its children's), and every node holds every vertex of every
+// triangle below it, on a torus (curved, big enough for sampled axes), a
+// flat grid (zero radii) and a soup with degenerate triangles.
+#include "rss_tree.h"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <gtest/gtest.h>
@@ -30,15 +31,14 @@ double pointRssDistance(const Vector3d& p, const fcl::RSSd& rss) {
 
 std::shared_ptr<Model> build(const TriangleMesh& mesh) {
   auto model = std::make_shared<Model>();
-  auto fitter = std::make_shared<RssFitter>(mesh.vertices_mm, mesh.triangles);
-  model->bv_fitter = fitter;
-  model->bv_splitter = std::make_shared<RssSplitter>(fitter);  // as MeshObstacle builds
-  std::vector<fcl::Vector3d> points(mesh.vertices_mm.begin(), mesh.vertices_mm.end());
-  std::vector<fcl::Triangle> triangles;
-  for (const auto& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
-  EXPECT_EQ(model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size())), fcl::BVH_OK);
-  EXPECT_EQ(model->addSubModel(points, triangles), fcl::BVH_OK);
-  EXPECT_EQ(model->endModel(), fcl::BVH_OK);
+  buildRssTree(mesh.vertices_mm, mesh.triangles, model.get());
+  EXPECT_EQ(model->build_state, fcl::BVH_BUILD_STATE_PROCESSED);
+  EXPECT_EQ(model->num_vertices, static_cast<int>(mesh.vertices_mm.size()));
+  EXPECT_EQ(model->num_tris, static_cast<int>(mesh.triangles.size()));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(model->tri_indices[i][k], static_cast<std::size_t>(mesh.triangles[i][k]));
+  }
+  for (std::size_t i = 0; i < mesh.vertices_mm.size(); ++i) EXPECT_EQ(model->vertices[i], mesh.vertices_mm[i]);
   return model;
 }
 
@@ -48,8 +48,15 @@ std::vector<int> checkSubtree(const Model& model, const TriangleMesh& mesh, int 
   const auto& node = model.getBV(id);
   std::vector<int> below;
   if (node.isLeaf()) {
+    EXPECT_EQ(node.num_primitives, 1) << "leaf " << id;
     below.push_back(node.primitiveId());
   } else {
+    const auto& left_node = model.getBV(node.leftChild());
+    const auto& right_node = model.getBV(node.rightChild());
+    EXPECT_GT(node.leftChild(), id) << "children come after their parent";
+    EXPECT_EQ(left_node.first_primitive, node.first_primitive) << "node " << id;
+    EXPECT_EQ(right_node.first_primitive, left_node.first_primitive + left_node.num_primitives) << "node " << id;
+    EXPECT_EQ(left_node.num_primitives + right_node.num_primitives, node.num_primitives) << "node " << id;
     below = checkSubtree(model, mesh, node.leftChild(), worst);
     const std::vector<int> right = checkSubtree(model, mesh, node.rightChild(), worst);
     below.insert(below.end(), right.begin(), right.end());
@@ -65,8 +72,10 @@ void expectContained(const TriangleMesh& mesh) {
   const auto model = build(mesh);
   ASSERT_EQ(model->getNumBVs(), 2 * static_cast<int>(mesh.triangles.size()) - 1);
   double worst = -std::numeric_limits<double>::infinity();
-  const std::vector<int> all = checkSubtree(*model, mesh, 0, &worst);
+  std::vector<int> all = checkSubtree(*model, mesh, 0, &worst);
   EXPECT_EQ(all.size(), mesh.triangles.size());
+  std::sort(all.begin(), all.end());
+  for (std::size_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], static_cast<int>(i)) << "each triangle in one leaf";
   EXPECT_LE(worst, 0.0) << "a vertex lies outside its node's volume";
   for (int i = 0; i < model->getNumBVs(); ++i) {
     const fcl::RSSd& bv = model->getBV(i).bv;
@@ -78,11 +87,11 @@ void expectContained(const TriangleMesh& mesh) {
   }
 }
 
-TEST(RssFitter, EveryNodeHoldsItsTrianglesOnATorus) {
+TEST(RssTree, EveryNodeHoldsItsTrianglesOnATorus) {
   expectContained(*conformance::makeTorusMesh(400.0, 90.0, 160, 64));  // 20,480 triangles, far from the origin
 }
 
-TEST(RssFitter, EveryNodeHoldsItsTrianglesOnAFlatGrid) {
+TEST(RssTree, EveryNodeHoldsItsTrianglesOnAFlatGrid) {
   TriangleMesh grid;
   const int n = 40;
   for (int i = 0; i <= n; ++i) {
@@ -98,7 +107,7 @@ TEST(RssFitter, EveryNodeHoldsItsTrianglesOnAFlatGrid) {
   expectContained(grid);
 }
 
-TEST(RssFitter, EveryNodeHoldsItsTrianglesInASoupWithDegenerateOnes) {
+TEST(RssTree, EveryNodeHoldsItsTrianglesInASoupWithDegenerateOnes) {
   TriangleMesh soup;
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-500.0, 500.0);
