@@ -28,8 +28,8 @@ constexpr double kRetryFactor = 100.0;
 DampedSolve::DampedSolve(const ManikinModel& model) : evals_{Evaluation(model), Evaluation(model)}, evaluator_(model) {}
 
 IkResult DampedSolve::run(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
-                          Eigen::VectorXd& q) {
-  start(problem, free_joints, options, q);
+                          ProblemEvaluator::BalanceMode balance_mode, Eigen::VectorXd& q) {
+  start(problem, free_joints, options, balance_mode, q);
   if (!cur_->finite) message_ = "objective not finite at the warm start";
   while (cur_->finite && iterate(q) == Next::kContinue) {
   }
@@ -38,11 +38,17 @@ IkResult DampedSolve::run(const IkProblem& problem, std::span<const int> free_jo
   return result;
 }
 
+void DampedSolve::placeWorld(const Eigen::VectorXd& q) {
+  if (!evaluator_.usesWorld()) return;
+  evaluator_.evaluate(q, *trial_);
+  world_at_trial_ = false;
+}
+
 void DampedSolve::start(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
-                        Eigen::VectorXd& q) {
+                        ProblemEvaluator::BalanceMode balance_mode, Eigen::VectorXd& q) {
   options_ = options;
   free_ = free_joints;
-  evaluator_.configure(problem, free_, options_, evals_);
+  evaluator_.configure(problem, free_, options_, balance_mode, evals_);
   const int n = evaluator_.freeJoints();
   step_.resize(n, evaluator_.rows(), evaluator_.secondaryCapacity());
   for (Eigen::VectorXd* v : {&room_lower_, &room_upper_, &dq_correction_}) v->resize(n);

@@ -22,12 +22,19 @@ class DampedSolve {
 
   // Solves `problem` (checked) over `free_joints` (distinct, in range) from
   // the warm start q; writes only q[free_joints].
-  IkResult run(const IkProblem& problem, std::span<const int> free_joints, const Options& options, Eigen::VectorXd& q);
+  IkResult run(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
+               ProblemEvaluator::BalanceMode balance_mode, Eigen::VectorXd& q);
+  // After run(): how far the returned configuration's centre of mass is
+  // short of the balance margin, mm (0 when deep enough or not asked).
+  double balanceExcessMm() const { return cur_->balance_excess_mm; }
+  // Moves the last problem's world (if it uses one) to the configuration q.
+  void placeWorld(const Eigen::VectorXd& q);
 
  private:
   enum class Next { kContinue, kStop };
 
-  void start(const IkProblem& problem, std::span<const int> free_joints, const Options& options, Eigen::VectorXd& q);
+  void start(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
+             ProblemEvaluator::BalanceMode balance_mode, Eigen::VectorXd& q);
   // One step from the current iterate: compute, try, accept or reject.
   Next iterate(Eigen::VectorXd& q);
   // Evaluates q_trial_ into *trial_ (one iteration).

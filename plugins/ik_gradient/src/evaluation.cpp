@@ -12,13 +12,15 @@ namespace {
 // Prismatic joints weigh like revolute ones per this length in the metric floor.
 constexpr double kPrismaticLengthScaleMm = 100.0;
 constexpr double kDegreesPerRadian = 57.29577951308232;
+// The balance row is active from this far inside the margin on, mm.
+constexpr double kBalanceActiveMm = 2.0;
 
 }  // namespace
 
 ProblemEvaluator::ProblemEvaluator(const ManikinModel& model) : model_(model), com_(model) {}
 
 void ProblemEvaluator::configure(const IkProblem& problem, std::span<const int> free_joints, const Options& options,
-                                 std::span<Evaluation> evals) {
+                                 BalanceMode balance_mode, std::span<Evaluation> evals) {
   problem_ = &problem;
   options_ = options;
   free_ = free_joints;
@@ -31,6 +33,8 @@ void ProblemEvaluator::configure(const IkProblem& problem, std::span<const int> 
     row_offset_[t] = m_;
     m_ += frameTaskRows(problem.targets[t]);
   }
+  balance_ = problem.balance && options.balance_weight > 0.0;
+  balance_row_ = balance_ && balance_mode == BalanceMode::kHard ? m_++ : -1;
   // Orientation rows weigh against mm rows as their tolerances do.
   orientation_scale_mm_ = problem.orientation_tolerance_rad > 0.0
                               ? std::clamp(problem.position_tolerance_mm / problem.orientation_tolerance_rad, 1.0, 1e4)
@@ -39,9 +43,9 @@ void ProblemEvaluator::configure(const IkProblem& problem, std::span<const int> 
   const bool repulsion = problem.world && problem.repulsive.eta > 0.0 && problem.repulsive.d_star_mm > 0.0;
   avoid_obstacles_ = repulsion && !problem.avoid_shapes.empty();
   avoid_self_ = repulsion && problem.self_collision_avoidance;
-  balance_ = problem.balance && options.balance_weight > 0.0;
   k_capacity_ = (avoid_obstacles_ ? static_cast<int>(problem.avoid_shapes.size()) : 0) +
-                (avoid_self_ ? static_cast<int>(model_.body.self_pairs.size()) : 0) + (balance_ ? 1 : 0);
+                (avoid_self_ ? static_cast<int>(model_.body.self_pairs.size()) : 0) +
+                (balance_ && balance_row_ < 0 ? 1 : 0);
   query_.shapes = problem.avoid_shapes;
   query_.all = false;
   query_.max_distance_mm = problem.repulsive.d_star_mm;
@@ -95,7 +99,10 @@ void ProblemEvaluator::evaluate(const Eigen::VectorXd& q, Evaluation& ev) {
   evaluateTargets(ev);
   evaluateComfort(q, ev);
   ev.k = 0;
+  ev.balance_excess_mm = 0.0;
   if (balance_) evaluateBalance(ev);
+  ev.phi = ev.e.squaredNorm();
+  ev.e_l1 = ev.e.lpNorm<1>();
   if (usesWorld()) evaluateDistances(ev);
   if (ev.k > 0) {
     ev.g.noalias() += ev.A.topRows(ev.k).transpose() * ev.r.head(ev.k);
@@ -123,8 +130,6 @@ void ProblemEvaluator::evaluateTargets(Evaluation& ev) {
     ev.met[t] = met;
     ev.all_met = ev.all_met && met;
   }
-  ev.phi = ev.e.squaredNorm();
-  ev.e_l1 = ev.e.lpNorm<1>();
 }
 
 void ProblemEvaluator::evaluateComfort(const Eigen::VectorXd& q, Evaluation& ev) const {
@@ -155,12 +160,32 @@ void ProblemEvaluator::evaluateBalance(Evaluation& ev) {
     excess = dist - problem_->support_radius_mm;
     if (dist > 0.0) rate = offset / dist;
   }
-  if (!(excess > 0.0) || ev.k >= k_capacity_) return;
+  ev.balance_excess_mm = std::max(0.0, excess);
+  if (balance_row_ < 0) {  // the penalty: 0.5 (w excess)^2 past the margin
+    if (!(excess > 0.0) || ev.k >= k_capacity_) return;
+    com_.jacobian(model_, ev.kin, free_, J_com_);
+    ev.A.row(ev.k).noalias() = (options_.balance_weight * rate.transpose()) * J_com_.topRows<2>();
+    if (polygon) ev.A.row(ev.k).noalias() -= options_.balance_weight * hull_rate_(free_);
+    ev.r[ev.k] = options_.balance_weight * excess;
+    ++ev.k;
+    return;
+  }
+  // The hard row repairs to within kBalanceSlackMm of the margin.
+  excess -= kBalanceSlackMm;
+  auto row = ev.J.row(balance_row_);
+  ev.all_met = ev.all_met && excess <= problem_->position_tolerance_mm;
+  if (!(excess > -kBalanceActiveMm)) {  // deep enough: the row asks for nothing
+    ev.e[balance_row_] = 0.0;
+    row.setZero();
+    return;
+  }
+  // Near the margin the row holds the depth (asks for no change), so that
+  // the secondary step cannot push the centre of mass out; past it, it asks
+  // for the excess back.
   com_.jacobian(model_, ev.kin, free_, J_com_);
-  ev.A.row(ev.k).noalias() = (options_.balance_weight * rate.transpose()) * J_com_.topRows<2>();
-  if (polygon) ev.A.row(ev.k).noalias() -= options_.balance_weight * hull_rate_(free_);
-  ev.r[ev.k] = options_.balance_weight * excess;
-  ++ev.k;
+  row.noalias() = rate.transpose() * J_com_.topRows<2>();
+  if (polygon) row -= hull_rate_(free_);
+  ev.e[balance_row_] = -std::max(0.0, excess);
 }
 
 void ProblemEvaluator::evaluateDistances(Evaluation& ev) {

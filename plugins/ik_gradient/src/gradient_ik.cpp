@@ -58,13 +58,15 @@ const char* checkProblem(const ManikinModel& model, const IkProblem& problem, co
 }  // namespace
 
 struct GradientIk::Workspace {
-  explicit Workspace(const ManikinModel& model) : solve(model), joint_mark(model.links.size(), 0) {
+  explicit Workspace(const ManikinModel& model)
+      : solve(model), joint_mark(model.links.size(), 0), q_hard(static_cast<Eigen::Index>(model.dof())) {
     free.reserve(model.links.size());
   }
 
   DampedSolve solve;
   std::vector<char> joint_mark;
-  std::vector<int> free;  // IkProblem::free_joints without repeats
+  Eigen::VectorXd q_hard;  // the second solve's iterate (balance as a hard row)
+  std::vector<int> free;   // IkProblem::free_joints without repeats
 };
 
 GradientIk::GradientIk(const IkSetup& setup, const PluginOptions& options)
@@ -99,7 +101,26 @@ IkResult GradientIk::solve(const IkProblem& problem, Eigen::VectorXd& q) {
     result.targets_met.assign(problem.targets.size(), false);
     return result;
   }
-  return ws_->solve.run(problem, ws_->free, options_, q);
+  using Mode = ProblemEvaluator::BalanceMode;
+  IkResult result = ws_->solve.run(problem, ws_->free, options_, Mode::kPenalty, q);
+  if (!problem.balance || result.status != IkStatus::kConverged ||
+      !(ws_->solve.balanceExcessMm() > kBalanceSlackMm + problem.position_tolerance_mm)) {
+    return result;
+  }
+  // The targets hold but the penalty left the centre of mass more than the
+  // slack short of the margin: on from there with balance as a hard row. Kept when it holds
+  // the targets and balance both; else the first answer stands (the host
+  // checks balance itself and says so).
+  ws_->q_hard = q;
+  IkResult hard = ws_->solve.run(problem, ws_->free, options_, Mode::kHard, ws_->q_hard);
+  if (hard.status == IkStatus::kConverged) {
+    hard.iterations += result.iterations;
+    q = ws_->q_hard;
+    return hard;
+  }
+  ws_->solve.placeWorld(q);
+  result.iterations += hard.iterations;
+  return result;
 }
 
 }  // namespace narrowgap::ik_gradient

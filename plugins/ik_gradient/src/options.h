@@ -23,7 +23,9 @@ struct Options {
   // Largest change of one joint in one iteration, rad and mm.
   double max_step_rad = 0.35;
   double max_step_mm = 60.0;
-  // Weight of the balance residual (COM outside the support circle), per mm.
+  // Weight of the balance penalty (the centre of mass's excess over the
+  // margin), per mm; 0 turns balance off. (The hard row that follows a
+  // penalty left short weighs 1 per mm, as the targets' mm rows.)
   double balance_weight = 10.0;
   // Below this signed distance (contact, penetration) the repulsive residual
   // of Eq. 3 continues linearly instead of growing as 1/d, mm.

@@ -165,19 +165,30 @@ double depthInSoles(const ManikinModel& model, const KinematicsData& data, const
   return depth;
 }
 
-// Both soles on the floor (within 1 mm) at every configuration, and the
+// Both soles on the floor (within 1 mm) at every configuration, the
 // goal's centre of mass at least the study's margin (less the planner's
-// 1 mm allowance) inside the soles' polygon, as result.json says.
+// 1 mm allowance) inside the soles' polygon, and the least depth over the
+// motion as result.json says. With `whole_motion`, every configuration's
+// centre of mass inside the polygon too (the gradient backend repairs a
+// trace or drag step its balance penalty left short; the ceres backend does
+// not yet: docs/plugins.md, "Balance").
 void expectStandingBalanced(const ManikinModel& model, const Study& study, const std::vector<Eigen::VectorXd>& motion,
-                            const json& result) {
+                            const json& result, bool whole_motion) {
   KinematicsData data(model);
+  double least = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < motion.size(); ++k) {
     forwardKinematics(model, data, motion[k]);
     updateFrames(model, data);
     for (Side s : {Side::kRight, Side::kLeft}) {
       EXPECT_LE(std::abs(data.X_WF[model.foot(s).sole].translation().z()), 1.0) << "a sole off the floor at " << k;
     }
+    const double depth = depthInSoles(model, data, centreOfMassFromLinks(model, data).head<2>());
+    least = std::min(least, depth);
+    if (whole_motion) {
+      EXPECT_GE(depth, 0.0) << "the centre of mass outside the soles' polygon at " << k;
+    }
   }
+  EXPECT_NEAR(result["balance"]["least_margin_mm"].get<double>(), least, 1e-6);
   const Eigen::Vector3d com = centreOfMassFromLinks(model, data);  // the goal, the last configuration
   const double depth = depthInSoles(model, data, com.head<2>());
   EXPECT_GE(depth, study.manikin.balance_margin_mm - 1.0);
@@ -239,7 +250,7 @@ void expectValidMotion(const fs::path& study_file, const StudyOutput& run) {
           .toRotationMatrix();
   const Eigen::Vector3d local = R.transpose() * (tip - gap.center_mm);
   for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(local[a]), 0.5 * gap.size_mm[a]) << "axis " << a;
-  expectStandingBalanced(*model, study, motion, run.result);
+  expectStandingBalanced(*model, study, motion, run.result, run.result["stack"]["ik"]["name"] == "gradient");
   // RULA and REBA of the goal, as the goal configuration read back gives them.
   const json& ergonomics = run.result["ergonomics"];
   ASSERT_TRUE(ergonomics["available"].get<bool>());
