@@ -20,16 +20,19 @@ using namespace report_assets;
 
 // JSON that may sit inside <script>, appended to `out`: "</" cannot close
 // the element once written "<\/", which JSON reads back the same.
-void appendScriptSafeJson(std::string& out, const nlohmann::json& j) {
-  const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+void appendScriptSafe(std::string& out, std::string_view text) {
   out.reserve(out.size() + text.size());
   std::size_t from = 0;
   for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", from)) {
-    out.append(text, from, at - from);
+    out.append(text.substr(from, at - from));
     out += "<\\/";
     from = at + 2;
   }
-  out.append(text, from, std::string::npos);
+  out.append(text.substr(from));
+}
+
+void appendScriptSafeJson(std::string& out, const nlohmann::json& j) {
+  appendScriptSafe(out, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 constexpr std::string_view kDataOpen = "<script type=\"application/json\" id=\"narrowgap-data\">";
@@ -54,13 +57,17 @@ std::string fill(std::string_view page, std::initializer_list<std::pair<std::str
 }  // namespace
 
 std::string reportHtml(const nlohmann::json& result, const nlohmann::json& viewer) {
+  return reportHtmlFromViewerText(result, viewer.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+}
+
+std::string reportHtmlFromViewerText(const nlohmann::json& result, std::string_view viewer_text) {
   // The object {"result": ..., "viewer": ...}, written part by part instead
   // of copied into one object first: a big scene's viewer data is tens of MB.
   std::string data(kDataOpen);
   data += "{\"result\":";
   appendScriptSafeJson(data, result);
   data += ",\"viewer\":";
-  appendScriptSafeJson(data, viewer);
+  appendScriptSafe(data, viewer_text);
   data += '}';
   data += kDataClose;
   return fill(kReportHtml, {{"style", "<style>\n" + std::string(kReportCss) + "\n</style>"},

@@ -1,6 +1,7 @@
 #include "narrowgap/report/viewer_data.h"
 
 #include <Eigen/Geometry>
+#include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -92,19 +93,64 @@ json motionJson(const ViewerContent& c, const ViewerMotion& motion) {
   return out;
 }
 
-}  // namespace
+json obstacleJson(const Obstacle& o) {
+  json entry = surfaceJson(tessellate(o.shape, kObstacleSegments));
+  entry["name"] = o.name;
+  entry["shape"] = shapeTypeName(o.shape.type);
+  entry["matrix"] = matrixJson(o.X_WO);
+  return entry;
+}
 
-json viewerJson(const ViewerContent& c) {
+// v rounded to 0.01 as JSON text: the integer of hundredths written out,
+// the way JSON reads back the same value as round(v, 0.01) to the last bit
+// or two (a tenth of what nlohmann's shortest-double printer costs).
+void appendCentis(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  long long n = std::llround(v * 100.0);
+  if (n < 0) {
+    out += '-';
+    n = -n;
+  }
+  char digits[24];
+  const auto [end, ec] = std::to_chars(digits, digits + sizeof(digits), n / 100);
+  out.append(digits, end);
+  const int frac = static_cast<int>(n % 100);
+  if (frac == 0) return;
+  out += '.';
+  out += static_cast<char>('0' + frac / 10);
+  if (frac % 10 != 0) out += static_cast<char>('0' + frac % 10);
+}
+
+void appendSurfaceText(std::string& out, const SurfaceMesh& m) {
+  out += "\"positions\":[";
+  bool first = true;
+  for (const auto& p : m.positions_mm) {
+    for (int c = 0; c < 3; ++c) {
+      if (!first) out += ',';
+      first = false;
+      appendCentis(out, p[c]);
+    }
+  }
+  out += "],\"indices\":[";
+  char digits[16];
+  for (std::size_t i = 0; i < m.indices.size(); ++i) {
+    if (i) out += ',';
+    const auto [end, ec] = std::to_chars(digits, digits + sizeof(digits), m.indices[i]);
+    out.append(digits, end);
+  }
+  out += ']';
+}
+
+void checkContent(const ViewerContent& c) {
   if (!c.model || !c.scene) throw std::invalid_argument("viewerJson: model and scene are required");
   if (c.motions.empty()) throw std::invalid_argument("viewerJson: no motion");
-  json obstacles = json::array();
-  for (const Obstacle& o : c.scene->obstacles) {
-    json entry = surfaceJson(tessellate(o.shape, kObstacleSegments));
-    entry["name"] = o.name;
-    entry["shape"] = shapeTypeName(o.shape.type);
-    entry["matrix"] = matrixJson(o.X_WO);
-    obstacles.push_back(std::move(entry));
-  }
+}
+
+// Every key of the viewer's data but "obstacles".
+json viewerJsonWithoutObstacles(const ViewerContent& c) {
   json shapes = json::array();
   for (std::size_t s = 0; s < c.model->body.shapes.size(); ++s) {
     const BodyShape& shape = c.model->body.shapes[s];
@@ -123,10 +169,8 @@ json viewerJson(const ViewerContent& c) {
   }
   json path = json::array();
   for (const auto& p : c.path_W) path.push_back({round(p.x(), 0.01), round(p.y(), 0.01), round(p.z(), 0.01)});
-  // Moved in, not listed: an initializer list would copy the scene's
-  // surfaces, most of the page.
+  // Moved in, not listed: an initializer list would copy them.
   json out = json::object();
-  out["obstacles"] = std::move(obstacles);
   out["shapes"] = std::move(shapes);
   out["motions"] = std::move(motions);
   out["path"] = std::move(path);
@@ -139,6 +183,38 @@ json viewerJson(const ViewerContent& c) {
     out["gap"] = {{"size", {c.gap->size_mm.x(), c.gap->size_mm.y(), c.gap->size_mm.z()}}, {"matrix", matrixJson(X)}};
   }
   return out;
+}
+
+}  // namespace
+
+json viewerJson(const ViewerContent& c) {
+  checkContent(c);
+  json obstacles = json::array();
+  for (const Obstacle& o : c.scene->obstacles) obstacles.push_back(obstacleJson(o));
+  json out = viewerJsonWithoutObstacles(c);
+  out["obstacles"] = std::move(obstacles);
+  return out;
+}
+
+void appendViewerJson(std::string& out, const ViewerContent& c) {
+  checkContent(c);
+  out += "{\"obstacles\":[";
+  for (std::size_t i = 0; i < c.scene->obstacles.size(); ++i) {
+    const Obstacle& o = c.scene->obstacles[i];
+    if (i) out += ',';
+    out += '{';
+    appendSurfaceText(out, tessellate(o.shape, kObstacleSegments));
+    out += ",\"name\":";
+    out += json(o.name).dump(-1, ' ', false, json::error_handler_t::replace);
+    out += ",\"shape\":";
+    out += json(shapeTypeName(o.shape.type)).dump();
+    out += ",\"matrix\":";
+    out += matrixJson(o.X_WO).dump();
+    out += '}';
+  }
+  out += "],";
+  const std::string rest = viewerJsonWithoutObstacles(c).dump(-1, ' ', false, json::error_handler_t::replace);
+  out.append(rest, 1, std::string::npos);  // its members after ours: past its '{'
 }
 
 }  // namespace narrowgap

@@ -310,7 +310,9 @@ void addViews(OutputFiles& files, const Study& study, const PreparedStudy& prepa
   const auto waypoints = record.waypoints.find(side);
   if (waypoints != record.waypoints.end()) view.path_W = waypoints->second;
   view.gap = study.task.gap;
-  files.emplace_back("report.html", reportHtml(result, viewerJson(view)));
+  std::string viewer;
+  appendViewerJson(viewer, view);
+  files.emplace_back("report.html", reportHtmlFromViewerText(result, viewer));
 
   GltfContent gltf;
   gltf.scene = view.scene;

@@ -100,5 +100,53 @@ TEST(ViewerData, PosesAreForwardKinematics) {
   EXPECT_THROW(viewerJson(content), std::invalid_argument);
 }
 
+// The page's viewer text (appendViewerJson, surfaces written without a
+// JSON document) reads back as viewerJson's value: every key, the same
+// numbers to 1e-9 (hundredths written as integers: -0.05, 12.3, 400), and a
+// name that needs escaping.
+TEST(ViewerData, TextIsTheDocumentsValue) {
+  const auto model = buildDefaultManikin(1755.0);
+  SceneGeometry scene;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(-123.456, 0.004, 800.0);
+  X.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->vertices_mm = {{-0.05, 12.3, 400.0}, {-1234.567, 0.0049, -7.994}, {3.14159, -2.71828, 0.005}};
+  mesh->triangles = {{0, 1, 2}};
+  scene.obstacles = {{"box \"a\" </script> \u00e9", Shape::box({100.5, 37.25, 10}), X},
+                     {"cylinder", Shape::cylinder(20.125, 300), Eigen::Isometry3d::Identity()},
+                     {"mesh", Shape::triangleMesh(mesh), Eigen::Isometry3d::Identity()}};
+  ViewerContent content;
+  content.model = model.get();
+  content.scene = &scene;
+  const Eigen::VectorXd q = standingConfiguration(*model, {0, 0}, 0.0);
+  content.motions = {{"test", {q}}};
+  const json document = viewerJson(content);
+  std::string text = "[1,";  // appended to what is there
+  appendViewerJson(text, content);
+  text += "]";
+  const json read = json::parse(text).at(1);
+  ASSERT_EQ(read.size(), document.size());
+  for (const auto& [key, value] : document.items()) {
+    ASSERT_TRUE(read.contains(key)) << key;
+    if (key != "obstacles") {
+      EXPECT_EQ(read[key], value) << key;
+    }
+  }
+  ASSERT_EQ(read["obstacles"].size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const json& a = document["obstacles"][i];
+    const json& b = read["obstacles"][i];
+    EXPECT_EQ(b["name"], a["name"]);
+    EXPECT_EQ(b["shape"], a["shape"]);
+    EXPECT_EQ(b["matrix"], a["matrix"]);
+    EXPECT_EQ(b["indices"], a["indices"]);
+    ASSERT_EQ(b["positions"].size(), a["positions"].size());
+    for (std::size_t k = 0; k < a["positions"].size(); ++k) {
+      EXPECT_NEAR(b["positions"][k].get<double>(), a["positions"][k].get<double>(), 1e-9) << "obstacle " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace narrowgap

@@ -5,11 +5,14 @@
 
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <string_view>
 
 namespace narrowgap {
 
-// `result` is the result.json document, `viewer` what viewerJson() made.
+// `result` is the result.json document, `viewer` what viewerJson() made,
+// or `viewer_text` that as JSON text (appendViewerJson).
 std::string reportHtml(const nlohmann::json& result, const nlohmann::json& viewer);
+std::string reportHtmlFromViewerText(const nlohmann::json& result, std::string_view viewer_text);
 
 // `comparison` is the comparison.json document.
 std::string comparisonHtml(const nlohmann::json& comparison);
