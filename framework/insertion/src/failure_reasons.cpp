@@ -161,6 +161,13 @@ std::string insertionFailure(AngleSearch& search, const InsertionInputs& in, con
                   best.theta_deg, best.sole_lift_mm, Motion::kSoleLiftToleranceMm);
     return text;
   }
+  if (best.inside_gap && !best.above_floor()) {
+    std::snprintf(text, sizeof text,
+                  "floor: at theta %.0f deg the hand reaches the goal, but %s goes %.0f mm into the floor on the way "
+                  "(configuration %d; scene.floor)",
+                  best.theta_deg, best.floor_shape.c_str(), -best.floor_lowest_mm, best.floor_index);
+    return text;
+  }
   const double depth = best.insertion_depth_mm;
   const std::string touched =
       best.first_contact_self ? best.first_contact_obstacle : "'" + best.first_contact_obstacle + "'";

@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "narrowgap/insertion/gap_region.h"
 #include "narrowgap/manikin/balance.h"
+#include "narrowgap/manikin/kinematics.h"
+#include "narrowgap/scene/mesh_io.h"
 #include "search_common.h"
 
 namespace narrowgap::insertion_internal {
@@ -120,6 +124,23 @@ double dragAndSettle(AngleSearch& search, const InsertionInputs& in, const Angle
   return goal_clearance;
 }
 
+// Per body shape: 1 when it is on a foot (the sole frame's link or a link
+// below it), whose shapes stand on the floor.
+std::vector<char> footShapes(const ManikinModel& model) {
+  std::vector<char> foot_link(model.links.size(), 0);
+  for (Side s : {Side::kRight, Side::kLeft}) {
+    const int sole = model.foot(s).sole;
+    if (sole >= 0) foot_link[model.frames[sole].link] = 1;
+  }
+  for (std::size_t l = 0; l < model.links.size(); ++l) {  // parents come first
+    const int parent = model.links[l].parent;
+    if (parent >= 0 && foot_link[parent]) foot_link[l] = 1;
+  }
+  std::vector<char> out(model.body.shapes.size(), 0);
+  for (std::size_t s = 0; s < out.size(); ++s) out[s] = foot_link[model.body.shapes[s].link];
+  return out;
+}
+
 }  // namespace
 
 void checkStance(const ManikinModel& model, const Stance& stance, Motion& m) {
@@ -127,11 +148,27 @@ void checkStance(const ManikinModel& model, const Stance& stance, Motion& m) {
   const bool outlined = !model.right_foot.outline_F.empty() && !model.left_foot.outline_F.empty();
   m.balance_margin_mm = stance.balance_margin_mm;
   m.sole_lift_mm = 0.0;
+  m.floor_lowest_mm = stance.floor ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
+  m.floor_shape.clear();
+  m.floor_index = -1;
+  const std::vector<char> on_feet = footShapes(model);
   for (std::size_t i = 0; i < m.configurations.size(); ++i) {
     forwardKinematics(model, data, m.configurations[i]);
     updateFrames(model, data);
     for (Side s : {Side::kRight, Side::kLeft}) {
       m.sole_lift_mm = std::max(m.sole_lift_mm, std::abs(data.X_WF[model.foot(s).sole].translation().z()));
+    }
+    if (stance.floor) {
+      updateShapes(model, data);
+      for (std::size_t s = 0; s < model.body.shapes.size(); ++s) {
+        if (on_feet[s]) continue;
+        const double height = shapeBounds(model.body.shapes[s].shape, data.X_WS[s]).min_mm.z();
+        if (height < m.floor_lowest_mm) {
+          m.floor_lowest_mm = height;
+          m.floor_shape = model.body.shapes[s].link_name;
+          m.floor_index = static_cast<int>(i);
+        }
+      }
     }
     if (!outlined) continue;
     const double depth = balanceState(model, data, {Side::kRight, Side::kLeft}).depth_mm;

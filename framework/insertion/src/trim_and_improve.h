@@ -12,8 +12,9 @@ namespace narrowgap::insertion_internal {
 // (1) keep the clearance and (2) go as deep as possible.
 Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const AngleCandidate& c);
 
-// The motion's balance and soles, checked at every configuration (Motion's
-// goal_balance_mm, least_balance_mm, balance_margin_mm, sole_lift_mm).
+// The motion's balance, soles and (with stance.floor) the floor, checked at
+// every configuration (Motion's goal_balance_mm, least_balance_mm,
+// balance_margin_mm, sole_lift_mm, floor_lowest_mm, floor_shape, floor_index).
 void checkStance(const ManikinModel& model, const Stance& stance, Motion& m);
 
 }  // namespace narrowgap::insertion_internal

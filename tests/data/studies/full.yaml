@@ -3,6 +3,7 @@ study: full_study
 description: "every key written"
 
 scene:
+  floor: false
   obstacles:
     - name: lower_pipe
       shape: cylinder

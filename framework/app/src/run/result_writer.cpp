@@ -240,6 +240,12 @@ json handSummary(const Study& study, const ManikinModel& model, const HandPlan& 
   out["p_TS"] = vec(m.p_TS);
   out["p_NS"] = vec(m.p_NS);
   out["balance"] = balanceJson(model, m);
+  out["floor"] = !std::isnan(m.floor_lowest_mm) ? json{{"checked", true},
+                                                       {"lowest_mm", m.floor_lowest_mm},
+                                                       {"lowest_link", m.floor_shape},
+                                                       {"lowest_configuration", m.floor_index},
+                                                       {"above", m.above_floor()}}
+                                                : json{{"checked", false}, {"reason", "scene.floor is false"}};
   out["ergonomics"] = ergonomicsJson(model, m.configurations.back(), plan.side);
   return out;
 }

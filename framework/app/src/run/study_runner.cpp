@@ -1,5 +1,6 @@
 #include "narrowgap/run/study_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -26,7 +27,10 @@ double secondsSince(Clock::time_point start) { return std::chrono::duration<doub
 
 const char* sideName(Side side) { return side == Side::kRight ? "right" : "left"; }
 
-Stance stanceOf(const ManikinSpec& m) { return {m.foot_lock, m.balance_margin_mm, m.slide_radius_mm}; }
+Stance stanceOf(const Study& study) {
+  const ManikinSpec& m = study.manikin;
+  return {m.foot_lock, m.balance_margin_mm, m.slide_radius_mm, study.floor};
+}
 
 // The sphere path's wall-clock guard. The planners stop on budgets of
 // iterations; this only ends a runaway search. It was 30 s, and ode at 89,000
@@ -59,7 +63,7 @@ std::optional<Eigen::VectorXd> initialConfiguration(const Study& study, const Pr
                                                     std::string* why) {
   Eigen::VectorXd q = prepared.q_standing;
   if (!study.task.start_mm) return q;
-  IkProblem problem = handIkProblem(*prepared.model, side, stanceOf(study.manikin), q);
+  IkProblem problem = handIkProblem(*prepared.model, side, stanceOf(study), q);
   problem.targets[0].p_W = *study.task.start_mm;
   problem.world = prepared.backends.collision.get();
   for (int s = 0; s < static_cast<int>(prepared.model->body.shapes.size()); ++s) problem.avoid_shapes.push_back(s);
@@ -153,6 +157,12 @@ PathRequest spherePathRequest(const Study& study, const PreparedStudy& prepared,
   request.sphere_radius_mm = 0.5 * study.parameters.sphere_diameter_mm;
   request.preferred_clearance_mm = study.parameters.preferred_clearance_mm;
   request.bounds = prepared.scene->workspace;
+  if (study.floor) {
+    // The sphere's centre stays at least its radius above the floor (or as
+    // low as its ends, which may lie nearer).
+    const double lowest = std::min({request.sphere_radius_mm, request.start_W.z(), request.goal_W.z()});
+    request.bounds.min_mm.z() = std::max(request.bounds.min_mm.z(), lowest);
+  }
   request.seed = study.parameters.seed;
   request.reach_center_W = reach.center_W;
   request.reach_radius_mm = reach.radius_mm;
@@ -168,7 +178,7 @@ HandPlan planHand(const Study& study, PreparedStudy& prepared, const RunSettings
   InsertionInputs inputs;
   inputs.parameters = study.parameters;
   inputs.gap = study.task.gap;
-  inputs.stance = stanceOf(study.manikin);
+  inputs.stance = stanceOf(study);
   inputs.yaw_deg = study.manikin.yaw_deg;
   inputs.model = prepared.model;
   inputs.scene = prepared.scene;
@@ -209,7 +219,7 @@ void runHand(const Study& study, PreparedStudy& prepared, const RunSettings& set
   }
   record.q_I[side] = *q_I;
   // The hand's reach bounds the sphere path; a goal outside it needs no search.
-  const ReachBall reach = handReach(*prepared.model, side, *q_I, stanceOf(study.manikin));
+  const ReachBall reach = handReach(*prepared.model, side, *q_I, stanceOf(study));
   record.reach[side] = reach;
   if (!reach.contains(study.task.goal_mm)) {
     reasons.push_back(outOfReach(side, reach, study.task.goal_mm));

@@ -104,6 +104,17 @@ void checkRollRange(const Study& study, const ManikinModel& model, Side side) {
 void checkTaskGeometry(const Study& study, const PreparedStudy& prepared) {
   CollisionWorld& world = *prepared.backends.collision;
   const double radius = 0.5 * study.parameters.sphere_diameter_mm;
+  if (study.floor) {
+    const auto above = [&](const char* key, const Eigen::Vector3d& p) {
+      if (p.z() >= 0.0) return;
+      throw InputError(study.where(key), key,
+                       "expected a point on or above the floor (z >= 0 mm; scene.floor is true, the plane z = 0 where "
+                       "the soles stand), got z = " +
+                           std::to_string(p.z()) + " mm");
+    };
+    above("task.goal", study.task.goal_mm);
+    if (study.task.start_mm) above("task.start", *study.task.start_mm);
+  }
   int obstacle = -1;
   const double at_goal = world.sphereDistance(study.task.goal_mm, radius, &obstacle);
   if (at_goal <= 0.0) {

@@ -162,6 +162,7 @@ std::string effectiveStudyYaml(const Study& study) {
   text(out, "study", study.name);
   text(out, "description", study.description);
   out << YAML::Key << "scene" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "floor" << YAML::Value << study.floor;
   out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const auto& o : study.scene.obstacles) emitObstacle(out, study, o);
   out << YAML::EndSeq << YAML::EndMap;

@@ -81,6 +81,15 @@ std::string readString(const SourceNode& node, const std::string& key) {
   return node.scalar;
 }
 
+bool readBool(const SourceNode& node, const std::string& key) {
+  if (node.isScalar()) {
+    const std::string& v = node.scalar;
+    if (v == "true" || v == "True" || v == "TRUE") return true;
+    if (v == "false" || v == "False" || v == "FALSE") return false;
+  }
+  fail(node, key, "expected true or false, got " + node.describe());
+}
+
 std::string readChoice(const SourceNode& node, const std::string& key, const std::vector<std::string>& choices) {
   if (node.isScalar() && std::find(choices.begin(), choices.end(), node.scalar) != choices.end()) return node.scalar;
   std::string message = "expected one of " + detail::joinNames(choices) + ", got " + node.describe();

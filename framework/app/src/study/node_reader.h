@@ -42,6 +42,8 @@ class MapReader {
 double readNumber(const SourceNode& node, const std::string& key);
 std::int64_t readInteger(const SourceNode& node, const std::string& key);
 std::string readString(const SourceNode& node, const std::string& key);
+// true or false (YAML's true, True, TRUE, false, False, FALSE).
+bool readBool(const SourceNode& node, const std::string& key);
 std::string readChoice(const SourceNode& node, const std::string& key, const std::vector<std::string>& choices);
 Eigen::Vector3d readVector3(const SourceNode& node, const std::string& key,
                             const std::string& what = "a point [x, y, z]");

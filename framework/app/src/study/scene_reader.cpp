@@ -1,6 +1,7 @@
 #include "scene_reader.h"
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 #include "../messages/did_you_mean.h"
@@ -17,8 +18,11 @@ std::filesystem::path includeSceneFile(SourceNode& root, const std::filesystem::
   if (scene == nullptr || !scene->isMap()) return {};
   const SourceNode* file_node = scene->find("file");
   if (file_node == nullptr) return {};
+  std::optional<SourceNode> floor;  // scene.floor beside scene.file: the study's word over the file's
   for (const auto& child : scene->children) {
-    if (child.key != "file") {
+    if (child.key == "floor") {
+      floor = child;
+    } else if (child.key != "file") {
       fail(child, "scene." + child.key,
            "expected either scene.file or an inline scene, got both (the scene file holds "
            "the obstacles)");
@@ -44,6 +48,10 @@ std::filesystem::path includeSceneFile(SourceNode& root, const std::filesystem::
     fail(*nested, "scene.file", "expected obstacles in a scene file, got another include (scene files do not nest)");
   }
   included.key = "scene";
+  if (floor) {
+    std::erase_if(included.children, [](const SourceNode& c) { return c.key == "floor"; });
+    included.children.push_back(std::move(*floor));
+  }
   *scene = std::move(included);
   return scene_file;
 }
@@ -125,9 +133,13 @@ Eigen::Isometry3d readPose(const SourceNode* node, const std::string& key, doubl
 }  // namespace
 
 void readScene(const SourceNode& scene_node, bool from_file, const std::filesystem::path& study_file, Study* study) {
-  const MapReader scene(
-      scene_node, "scene",
-      from_file ? std::vector<std::string>{"obstacles", "description"} : std::vector<std::string>{"file", "obstacles"});
+  const MapReader scene(scene_node, "scene",
+                        from_file ? std::vector<std::string>{"obstacles", "description", "floor"}
+                                  : std::vector<std::string>{"file", "obstacles", "floor"});
+  if (const SourceNode* floor = scene.find("floor")) {
+    study->floor = readBool(*floor, "scene.floor");
+    study->locations["scene.floor"] = floor->origin.where();
+  }
   const SourceNode& list = scene.require("obstacles", "a list of obstacles");
   if (!list.isSequence() && !list.isNull())
     fail(list, "scene.obstacles", "expected a list of obstacles, got " + list.describe());

@@ -406,6 +406,22 @@ TEST(StudyRun, GoalInsideAnObstacleIsBadInputNamingIt) {
   }
 }
 
+// The floor (scene.floor, on unless the study says false) is the plane the
+// soles stand on: a goal below it is bad input naming task.goal; without the
+// floor the same study is valid.
+TEST(StudyRun, GoalBelowTheFloorIsBadInput) {
+  const fs::path file = kSource / "tests" / "data" / "planner" / "goal_in_obstacle.yaml";
+  try {
+    validateStudy(loadStudy(file, {"task.goal=[300, -180, -30]"}), registry());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("task.goal"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("above the floor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("got z = -30"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(validateStudy(loadStudy(file, {"task.goal=[300, -180, -30]", "scene.floor=false"}), registry()));
+}
+
 TEST(StudyRun, StartInCollisionIsBadInput) {
   const fs::path file = kSource / "tests" / "data" / "planner" / "start_in_collision.yaml";
   const Study study = loadStudy(file);

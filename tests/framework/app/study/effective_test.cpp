@@ -59,6 +59,7 @@ void expectSameStudy(const Study& a, const Study& b) {
   EXPECT_EQ(a.manikin.foot_lock, b.manikin.foot_lock);
   EXPECT_EQ(a.manikin.balance_margin_mm, b.manikin.balance_margin_mm);
   EXPECT_EQ(a.manikin.slide_radius_mm, b.manikin.slide_radius_mm);
+  EXPECT_EQ(a.floor, b.floor);
 
   EXPECT_EQ(a.task.hand, b.task.hand);
   EXPECT_EQ(a.task.goal_mm, b.task.goal_mm);

@@ -24,6 +24,7 @@ TEST(LoadStudy, ReadsEveryKey) {
   EXPECT_EQ(s.description, "every key written");
   EXPECT_EQ(s.file, file);
   EXPECT_TRUE(s.scene_file.empty());
+  EXPECT_FALSE(s.floor);
 
   ASSERT_EQ(s.scene.obstacles.size(), 6u);
   const Obstacle& lower = s.scene.obstacles[0];
@@ -127,6 +128,7 @@ TEST(LoadStudy, Defaults) {
   EXPECT_EQ(s.manikin.foot_lock, "right");
   EXPECT_EQ(s.manikin.balance_margin_mm, 20.0);
   EXPECT_EQ(s.manikin.slide_radius_mm, 0.0);
+  EXPECT_TRUE(s.floor);
 
   EXPECT_EQ(s.task.hand, "right");
   EXPECT_FALSE(s.task.start_mm.has_value());
@@ -184,6 +186,26 @@ TEST(LoadStudy, SceneIncludeRelativeToTheStudyFile) {
   EXPECT_EQ(s.where("scene.obstacles.1.pose.position").str(), at(scene, "position: [600, 0, 1002]"));
   EXPECT_EQ(s.where("scene.obstacles.7").str(), scene.string()) << "not written: the scene file alone";
   EXPECT_EQ(s.where("task.goal").str(), at(file, "goal:"));
+  EXPECT_TRUE(s.floor) << "the scene file says nothing of the floor";
+  EXPECT_FALSE(loadStudy(file, {"scene.floor=false"}).floor) << "--set over an included scene";
+}
+
+// scene.floor beside scene.file: the study's word, over what the scene file says.
+TEST(LoadStudy, FloorBesideASceneFile) {
+  test::writeStudy("floor_scene",
+                   "floor: true\nobstacles:\n  - {name: block, shape: box, size: [10, 10, 10], "
+                   "pose: {position: [500, 0, 900]}}\n");
+  const auto study = test::writeStudy("floor_study",
+                                      "study: s\nscene:\n  file: floor_scene.yaml\n  floor: false\ntask:\n"
+                                      "  goal: [400, 0, 900]\n");
+  const Study s = loadStudy(study);
+  EXPECT_FALSE(s.floor);
+  EXPECT_EQ(s.where("scene.floor").str(), at(study, "floor: false"));
+  EXPECT_TRUE(loadStudy(test::writeStudy("floor_study_silent",
+                                         "study: s\nscene:\n  file: floor_scene.yaml\ntask:\n"
+                                         "  goal: [400, 0, 900]\n"))
+                  .floor)
+      << "the scene file's word";
 }
 
 TEST(LoadStudy, LocationsOfKeys) {

@@ -70,9 +70,13 @@ struct SceneDisplay {
 struct Study {
   std::string name;
   std::string description;
-  std::filesystem::path file;                      // the study file as given
-  SceneGeometry scene;                             // obstacles placed in the world (workspace filled by the planner)
-  std::filesystem::path scene_file;                // when the scene was included from a file
+  std::filesystem::path file;        // the study file as given
+  SceneGeometry scene;               // obstacles placed in the world (workspace filled by the planner)
+  std::filesystem::path scene_file;  // when the scene was included from a file
+  // (narrowgap addition) `scene.floor`: the plane z = 0, where the soles
+  // stand, is solid ground: no part of the manikin but its feet may go below
+  // it, nor the sphere S's path (false: no floor, as the paper's scenes).
+  bool floor = true;
   std::map<std::string, MeshSource> mesh_sources;  // mesh obstacles: obstacle name -> file and scale
   ManikinSpec manikin;
   TaskSpec task;

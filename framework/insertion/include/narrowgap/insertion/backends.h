@@ -28,6 +28,7 @@ struct Stance {
   std::string foot_lock = "right";  // right | left | both | none: the feet held where they stand
   double balance_margin_mm = 20.0;  // the centre of mass at least this far inside the support polygon
   double slide_radius_mm = 0.0;     // how far an unlocked sole may slide on the floor (0: it stays, turning)
+  bool floor = true;                // the plane z = 0 is solid: no body shape but the feet's may go below it
 };
 
 // Balance is a soft term in the IK, and ends a little short of where its

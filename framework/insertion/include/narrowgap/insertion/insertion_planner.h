@@ -145,14 +145,25 @@ struct Motion {
   // The most either sole frame left the floor (|z|) over the motion, mm; at
   // most kSoleLiftToleranceMm.
   double sole_lift_mm = 0.0;
+  // The floor (Stance::floor): the least height above z = 0 of any body
+  // shape but the feet's over the motion, mm (negative: below the floor), of
+  // which shape and at which configuration; at least -kFloorToleranceMm.
+  // NaN without a floor (not checked).
+  double floor_lowest_mm = std::numeric_limits<double>::quiet_NaN();
+  std::string floor_shape;  // its link's name
+  int floor_index = -1;
   bool balanced() const { return !(goal_balance_mm < balance_margin_mm - kBalanceToleranceMm); }
   bool on_floor() const { return sole_lift_mm <= kSoleLiftToleranceMm; }
-  bool success() const { return collision_free && self_collision_free && inside_gap && balanced() && on_floor(); }
+  bool above_floor() const { return !(floor_lowest_mm < -kFloorToleranceMm); }
+  bool success() const {
+    return collision_free && self_collision_free && inside_gap && balanced() && on_floor() && above_floor();
+  }
 
   // The IK keeps balance and the soles by stiff penalties and targets met to
   // tolerances: these are what the checks allow on top.
   static constexpr double kBalanceToleranceMm = 1.0;
   static constexpr double kSoleLiftToleranceMm = 1.0;
+  static constexpr double kFloorToleranceMm = 1.0;
 };
 
 struct StageTimes {
