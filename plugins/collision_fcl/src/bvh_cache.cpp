@@ -14,8 +14,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "bvh_access.h"
-
 namespace narrowgap::collision_fcl {
 
 // What a cache file holds, in order, each as raw native values:
@@ -37,8 +35,9 @@ class MeshObstacleFile {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'G', 'F', 'C', 'L', 'B', 'V', 'H'};
-constexpr std::uint32_t kFormat = 4;  // 2: trees fitted by RssFitter; 3: drawn in, nodes hashed by blocks;
-                                      // 4: built by buildRssTree, neighbours for edge normals
+constexpr std::uint32_t kFormat = 5;  // 2: trees fitted by RssFitter; 3: drawn in, nodes hashed by blocks;
+                                      // 4: built by buildRssTree, neighbours for edge normals;
+                                      // 5: our own tree, pre-order, leaves of up to kLeafTriangles
 constexpr std::uint32_t kByteOrder = 0x01020304;
 constexpr std::size_t kNodeBytes = 15 * sizeof(double) + 3 * sizeof(std::int32_t);
 constexpr int kNodesPerBlock = 4096;  // nodes read and written (and hashed) at a time
@@ -82,7 +81,7 @@ class Hash {
 std::uint64_t meshKey(const TriangleMesh& mesh) {
   Hash h;
   const std::string version = std::string("narrowgap fcl bvh ") + std::to_string(kFormat) + " fcl " + FCL_VERSION +
-                              " node " + std::to_string(sizeof(fcl::BVNode<fcl::RSSd>));
+                              " node " + std::to_string(sizeof(RssNode));
   h.add(version.data(), version.size());
   const std::uint64_t counts[2] = {mesh.vertices_mm.size(), mesh.triangles.size()};
   h.add(counts, sizeof(counts));
@@ -134,7 +133,7 @@ class Writer {
 
 // A node as 15 doubles (the axes column by column, To, l, r) and three
 // int32 (first child, first primitive, primitive count), unaligned.
-void packNode(const fcl::BVNode<fcl::RSSd>& n, unsigned char* bytes) {
+void packNode(const RssNode& n, unsigned char* bytes) {
   double d[15];
   std::int32_t k[3];
   for (int c = 0; c < 3; ++c)
@@ -150,7 +149,7 @@ void packNode(const fcl::BVNode<fcl::RSSd>& n, unsigned char* bytes) {
   std::memcpy(bytes + sizeof(d), k, sizeof(k));
 }
 
-void unpackNode(const unsigned char* bytes, fcl::BVNode<fcl::RSSd>& n) {
+void unpackNode(const unsigned char* bytes, RssNode& n) {
   double d[15];
   std::int32_t k[3];
   std::memcpy(d, bytes, sizeof(d));
@@ -174,13 +173,18 @@ std::uintmax_t expectedSize(const Header& h) {
 }
 
 // A tree's node links must stay inside the arrays, or a query would read
-// past them: an inner node's two children (first_child, first_child + 1), a
-// leaf's triangle (first_child = -(triangle + 1)), every node's primitives.
-bool nodesInRange(const fcl::BVNode<fcl::RSSd>* nodes, int nb, int nt) {
+// past them, and point forward, or it would loop: an inner node's children
+// (i + 1 and first_child, after it), a leaf's triangles (first_child = -1, at
+// most kLeafTriangles), every node's range of the primitive order.
+bool nodesInRange(const std::vector<RssNode>& nodes, int nt) {
+  const int nb = static_cast<int>(nodes.size());
   for (int i = 0; i < nb; ++i) {
-    const auto& n = nodes[i];
+    const RssNode& n = nodes[i];
     if (n.first_primitive < 0 || n.num_primitives < 1 || n.first_primitive > nt - n.num_primitives) return false;
-    if (n.first_child < 0 ? -(n.first_child + 1) >= nt : (n.first_child < 1 || n.first_child + 1 >= nb)) return false;
+    if (n.first_child < 0 ? n.first_child != -1 || n.num_primitives > kLeafTriangles
+                          : i + 1 >= nb || n.first_child <= i + 1 || n.first_child >= nb) {
+      return false;
+    }
   }
   return true;
 }
@@ -221,33 +225,26 @@ bool MeshObstacleFile::fill(const std::filesystem::path& file, const TriangleMes
     out->neighbours_.resize(nt);
     if (!r.get(out->vertex_normals_.data(), nv) || !r.get(out->neighbours_.data(), nt)) return false;
   }
-  auto model = std::make_shared<MeshModel>();
   const int nb = static_cast<int>(h.nodes);
-  BvhArrays::allocate(*model, static_cast<int>(nv), static_cast<int>(nt), nb);
+  out->tree_.nodes.resize(static_cast<std::size_t>(nb));
+  out->tree_.order.resize(nt);
   std::vector<unsigned char> block(kNodesPerBlock * kNodeBytes);
   for (int first = 0; first < nb; first += kNodesPerBlock) {
     const int count = std::min(kNodesPerBlock, nb - first);
     if (!r.get(block.data(), static_cast<std::size_t>(count) * kNodeBytes)) return false;
-    for (int i = 0; i < count; ++i) unpackNode(&block[i * kNodeBytes], BvhArrays::nodes(*model)[first + i]);
+    for (int i = 0; i < count; ++i) unpackNode(&block[i * kNodeBytes], out->tree_.nodes[first + i]);
   }
-  if (!r.get(BvhArrays::primitives(*model), nt)) return false;
+  if (!r.get(out->tree_.order.data(), nt)) return false;
   const std::uint64_t checksum = r.checksum();
   std::uint64_t stored = 0;
   if (!in.read(reinterpret_cast<char*>(&stored), sizeof(stored)) || stored != checksum) return false;
-  if (!nodesInRange(BvhArrays::nodes(*model), nb, static_cast<int>(nt))) return false;
-  for (std::size_t i = 0; i < nt; ++i) {
-    if (BvhArrays::primitives(*model)[i] >= nt) return false;
+  if (!nodesInRange(out->tree_.nodes, static_cast<int>(nt))) return false;
+  for (const unsigned t : out->tree_.order) {
+    if (t >= nt) return false;
   }
   for (const Eigen::Vector3i& n : out->neighbours_) {
     if ((n.array() < 0).any() || (n.array() >= static_cast<int>(nt)).any()) return false;
   }
-  for (std::size_t i = 0; i < nv; ++i) model->vertices[i] = out->vertices_[i];
-  for (std::size_t i = 0; i < nt; ++i) {
-    const auto& t = out->triangles_[i];
-    model->tri_indices[i].set(t[0], t[1], t[2]);
-  }
-  model->computeLocalAABB();
-  out->model_ = std::move(model);
   out->closed_ = h.closed != 0;
   out->oriented_ = h.oriented != 0;
   out->box_min_ = Vec3(h.box_min[0], h.box_min[1], h.box_min[2]);
@@ -272,7 +269,7 @@ void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstac
     h.key = key;
     h.vertices = o.vertices_.size();
     h.triangles = o.triangles_.size();
-    h.nodes = static_cast<std::uint64_t>(BvhArrays::nodeCount(*o.model_));
+    h.nodes = o.tree_.nodes.size();
     h.closed = o.closed_ ? 1 : 0;
     h.oriented = o.oriented_ ? 1 : 0;
     for (int i = 0; i < 3; ++i) {
@@ -288,7 +285,7 @@ void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstac
       w.put(o.vertex_normals_.data(), o.vertex_normals_.size());
       w.put(o.neighbours_.data(), o.neighbours_.size());
     }
-    const fcl::BVNode<fcl::RSSd>* nodes = BvhArrays::nodes(*o.model_);
+    const std::vector<RssNode>& nodes = o.tree_.nodes;
     std::vector<unsigned char> block(kNodesPerBlock * kNodeBytes);
     const int nb = static_cast<int>(h.nodes);
     for (int first = 0; first < nb; first += kNodesPerBlock) {
@@ -296,7 +293,7 @@ void MeshObstacleFile::write(const std::filesystem::path& file, const MeshObstac
       for (int i = 0; i < count; ++i) packNode(nodes[first + i], &block[i * kNodeBytes]);
       w.put(block.data(), static_cast<std::size_t>(count) * kNodeBytes);
     }
-    w.put(BvhArrays::primitives(*o.model_), o.triangles_.size());
+    w.put(o.tree_.order.data(), o.tree_.order.size());
     const std::uint64_t checksum = w.checksum();
     out.write(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
     out.close();

@@ -3,7 +3,7 @@
 // 1 us a triangle to build; reading one back is a copy, 0.2 us).
 //
 // A cache file holds everything a MeshObstacle derives from its mesh: the
-// vertices and triangles, FCL's tree (its nodes and primitive order), the
+// vertices and triangles, the tree (its nodes and primitive order), the
 // normals and the topology flags. It is named by a 64-bit hash of the mesh's
 // vertices and triangles (after the study's scale, so scale is in the key),
 // this file format's version, FCL's version and the node layout; a file
@@ -43,7 +43,7 @@ BvhCacheSettings bvhCacheSettings(bool enabled, std::size_t min_triangles);
 
 // Writes cache files on a thread of its own, in the order asked, so that a
 // cold run plans while its trees go to disk (a 1,000,000-triangle tree is a
-// file of about 370 MB). Destroying the writer waits for every file; the
+// file of about 160 MB). Destroying the writer waits for every file; the
 // world model owns it, so the files are complete when the world is gone.
 class CacheWriter {
  public:

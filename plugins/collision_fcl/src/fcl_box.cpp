@@ -69,24 +69,19 @@ bool FclWorld::boxMesh(int shape, int obstacle, double limit, ShapeDistance* out
   if (!near_surface && !centre_inside) return false;
 
   if (!centre_inside) {
-    fcl::DistanceRequestd request;
-    request.enable_nearest_points = true;
-    request.enable_signed_distance = false;
-    request.gjk_solver_type = fcl::GST_LIBCCD;
-    fcl::DistanceResultd result;
-    // Mesh first: FCL has no (shape, mesh) entry and would abort.
-    fcl::distance(obstacle_objects_[obstacle].get(), &bodyObject(shape), request, result);
-    if (result.min_distance > 0.0) {
-      if (result.min_distance > limit) return false;
-      out->distance_mm = result.min_distance;
-      out->p_W_obstacle = result.nearest_points[0];
-      out->p_W_shape = result.nearest_points[1];
+    MeshNearest apart;
+    bool overlap = false;
+    if (ob.mesh->boxNearest(m.half_mm, ob.X_OW * s.X_WS, limit, &apart, &overlap)) {
+      out->distance_mm = apart.distance;
+      out->p_W_obstacle = ob.X_WO * apart.p_surface;
+      out->p_W_shape = ob.X_WO * apart.p_query;
       const Vec3 diff = out->p_W_shape - out->p_W_obstacle;
       out->normal_W =
-          diff.norm() > 0.0 ? Vec3(diff.normalized()) : ob.X_WO.linear() * ob.mesh->faceNormal(near.triangle);
+          diff.norm() > 0.0 ? Vec3(diff.normalized()) : ob.X_WO.linear() * ob.mesh->faceNormal(apart.triangle);
       out->obstacle = obstacle;
       return true;
     }
+    if (!overlap) return false;  // farther than the limit
   }
   boxMeshOverlap(shape, obstacle, near_surface ? &near : nullptr, out);
   return true;

@@ -87,7 +87,6 @@ MeshCache buildMeshes(const SceneGeometry& scene, unsigned threads, const BvhCac
 void placeMeshObstacle(const Shape& shape, const MeshCache& meshes, ObstacleModel& m) {
   const std::shared_ptr<const MeshObstacle>& shared = meshes.at(shape.mesh.get());
   m.mesh = shared;
-  m.geometry = shared->model();
   m.box_W.min_mm = m.box_W.max_mm = m.X_WO * shape.mesh->vertices_mm.front();
   for (const auto& v : shape.mesh->vertices_mm) {
     const Vec3 p = m.X_WO * v;

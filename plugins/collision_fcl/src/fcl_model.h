@@ -1,6 +1,7 @@
 // The immutable model of the fcl backend, built once from a validated
 // CollisionSetup and shared by every clone: the obstacles in world
-// coordinates with their FCL geometry and box tree, the body shapes, and
+// coordinates with their FCL geometry (boxes and cylinders) or mesh and
+// their box tree, the body shapes, and
 // the self pairs indexed by shape pair.
 #pragma once
 
@@ -29,7 +30,7 @@ struct ObstacleModel {
   Vec3 p_W_a = Vec3::Zero();    // capsule axis ends (sphere: both the centre)
   Vec3 p_W_b = Vec3::Zero();
   std::shared_ptr<const MeshObstacle> mesh;
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;  // boxes and cylinders, for FCL's GJK; null otherwise
   Aabb box_W;
 };
 

@@ -45,8 +45,9 @@ void FclWorld::makeObjects() {
   sweep_order_.resize(model_->shapes.size());
   std::iota(sweep_order_.begin(), sweep_order_.end(), 0);
   obstacle_objects_.clear();
-  for (const auto& o : model_->obstacles) {
-    obstacle_objects_.push_back(std::make_unique<fcl::CollisionObjectd>(o.geometry, toFcl(o.X_WO)));
+  for (const auto& o : model_->obstacles) {  // meshes have no FCL geometry: our own queries read their trees
+    obstacle_objects_.push_back(o.geometry ? std::make_unique<fcl::CollisionObjectd>(o.geometry, toFcl(o.X_WO))
+                                           : nullptr);
   }
   std::vector<Eigen::Isometry3d> identity(model_->shapes.size(), Eigen::Isometry3d::Identity());
   moveBodyShapes(identity);

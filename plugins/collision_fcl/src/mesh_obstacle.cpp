@@ -1,5 +1,8 @@
 #include "mesh_obstacle.h"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
+
 #include <Eigen/Geometry>  // cross(); Eigen/Core only declares it
 #include <algorithm>
 #include <cmath>
@@ -79,8 +82,7 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
     box_max_ = box_max_.cwiseMax(v);
   }
 
-  model_ = std::make_shared<MeshModel>();
-  buildRssTree(vertices_, triangles_, model_.get());
+  tree_ = buildRssTree(vertices_, triangles_);
 
   // Topology: closed when every edge has two triangles, oriented when they
   // run along it in opposite directions. The edges' uses (triangle * 3 +
@@ -150,29 +152,29 @@ MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_m
   }
 }
 
-template <typename Visit>
-void MeshObstacle::traverse(const Vec3& a, const Vec3& b, double& limit, const Visit& visit) const {
-  const bool is_point = a == b;
-  const fcl::RSSd segment = is_point ? fcl::RSSd() : segmentRss(a, b);
-  const fcl::RSSd* query = is_point ? nullptr : &segment;
+template <typename Bound, typename Visit>
+void MeshObstacle::traverse(const Bound& bound, double& limit, const Visit& visit) const {
   thread_local std::vector<std::pair<int, double>> stack;
   stack.clear();
-  const double root = lowerBound(0, a, query);
+  const double root = bound(tree_.nodes[0].bv);
   if (root > limit) return;
   stack.emplace_back(0, root);
   while (!stack.empty()) {
-    const auto [id, bound] = stack.back();
+    const auto [id, lower] = stack.back();
     stack.pop_back();
-    if (bound > limit) continue;
-    const auto& node = model_->getBV(id);
-    if (node.isLeaf()) {
-      if (visit(node.primitiveId(), limit)) return;
+    if (lower > limit) continue;
+    const RssNode& node = tree_.nodes[id];
+    if (node.first_child < 0) {
+      const unsigned* triangles = tree_.order.data() + node.first_primitive;
+      for (int i = 0; i < node.num_primitives; ++i) {
+        if (visit(static_cast<int>(triangles[i]), limit)) return;
+      }
       continue;
     }
-    const int left = node.leftChild();
-    const int right = node.rightChild();
-    const double dl = lowerBound(left, a, query);
-    const double dr = lowerBound(right, a, query);
+    const int left = id + 1;
+    const int right = node.first_child;
+    const double dl = bound(tree_.nodes[left].bv);
+    const double dr = bound(tree_.nodes[right].bv);
     // Push the farther first so the nearer is searched first and tightens `limit`.
     if (dl <= dr) {
       if (dr <= limit) stack.emplace_back(right, dr);
@@ -184,9 +186,14 @@ void MeshObstacle::traverse(const Vec3& a, const Vec3& b, double& limit, const V
   }
 }
 
-double MeshObstacle::lowerBound(int node, const Vec3& a, const fcl::RSSd* segment) const {
-  const fcl::RSSd& rss = model_->getBV(node).bv;
-  return segment ? rss.distance(*segment) : pointRssDistance(a, rss);
+template <typename Visit>
+void MeshObstacle::traverse(const Vec3& a, const Vec3& b, double& limit, const Visit& visit) const {
+  if (a == b) {
+    traverse([&a](const fcl::RSSd& rss) { return pointRssDistance(a, rss); }, limit, visit);
+  } else {
+    const fcl::RSSd segment = segmentRss(a, b);
+    traverse([&segment](const fcl::RSSd& rss) { return rss.distance(segment); }, limit, visit);
+  }
 }
 
 bool MeshObstacle::nearest(const Vec3& a, const Vec3& b, double limit, MeshNearest* out) const {
@@ -220,6 +227,62 @@ bool MeshObstacle::nearest(const Vec3& a, const Vec3& b, double limit, MeshNeare
     }
     return d <= 0.0;  // nothing is nearer than a crossing
   });
+  return found;
+}
+
+bool MeshObstacle::boxNearest(const Vec3& half, const Eigen::Isometry3d& X_MB, double limit, MeshNearest* out,
+                              bool* overlap) const {
+  if (overlap) *overlap = false;
+  // The box inside a swept rectangle: its two larger extents the rectangle,
+  // its smallest half extent the radius (every box point is within it of the
+  // mid-plane rectangle); axes (u, v, thin) a cyclic order, so right-handed.
+  int thin = 0;
+  for (int k = 1; k < 3; ++k) {
+    if (half[k] < half[thin]) thin = k;
+  }
+  const int u = (thin + 1) % 3;
+  const int v = (thin + 2) % 3;
+  const Eigen::Matrix3d R = X_MB.linear();
+  fcl::RSSd box_rss;
+  box_rss.axis.col(0) = R.col(u);
+  box_rss.axis.col(1) = R.col(v);
+  box_rss.axis.col(2) = R.col(thin);
+  box_rss.To = X_MB.translation() - half[u] * R.col(u) - half[v] * R.col(v);
+  box_rss.l[0] = 2.0 * half[u];
+  box_rss.l[1] = 2.0 * half[v];
+  box_rss.r = half[thin];
+  const fcl::Boxd box(2.0 * half);
+  const fcl::Transform3d X(X_MB.matrix());
+  fcl::detail::GJKSolver_libccd<double> gjk;  // FCL's distance request's defaults: 1e-6 mm, 1000 iterations
+  double best = limit;
+  bool found = false;
+  bool touching = false;
+  traverse([&box_rss](const fcl::RSSd& rss) { return rss.distance(box_rss); }, best,
+           [&](int tri, double& lim) {
+             const Eigen::Vector3i& t = triangles_[tri];
+             double d = 0.0;
+             Vec3 p_box;
+             Vec3 p_triangle;
+             if (!gjk.shapeTriangleDistance(box, X, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]], &d, &p_box,
+                                            &p_triangle) ||
+                 !(d > 0.0)) {
+               touching = true;
+               return true;
+             }
+             if (d < lim || (!found && d <= lim)) {
+               lim = d;
+               found = true;
+               out->distance = d;
+               out->p_query = p_box;
+               out->p_surface = p_triangle;
+               out->triangle = tri;
+             }
+             return false;
+           });
+  if (touching) {
+    if (overlap) *overlap = true;
+    return false;
+  }
   return found;
 }
 

@@ -1,9 +1,9 @@
-// A triangle mesh obstacle: FCL's BVHModel<RSS> for the geometry and the
-// bounding-volume tree (rectangle swept spheres: the bound our traversals and
-// FCL's mesh-versus-box queries use; OBBRSS would add an OBB of 120 bytes
-// per node that nothing reads), traversed here with exact point and segment to
+// A triangle mesh obstacle: a tree of rectangle swept spheres over its
+// triangles (rss_tree.h), traversed here with exact point and segment to
 // triangle closed forms (FCL's own shape-versus-mesh distance runs GJK per
-// triangle, 5-15x slower, and has no true penetration depth).
+// triangle, 5-15x slower, and has no true penetration depth), and for a box
+// with FCL's GJK (libccd) per triangle, as FCL's mesh-versus-box distance
+// does, with the box's own swept rectangle as its bound.
 //
 // Solidity. A mesh whose every edge is shared by exactly two triangles is
 // `closed`; it then bounds a solid, and a point is inside when a ray from it
@@ -18,9 +18,9 @@
 // after construction and may be shared between threads.
 #pragma once
 
-#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/RSS.h>
 
+#include <Eigen/Geometry>
 #include <limits>
 #include <memory>
 #include <span>
@@ -28,10 +28,9 @@
 
 #include "closest_points.h"
 #include "narrowgap/geometry.h"
+#include "rss_tree.h"
 
 namespace narrowgap::collision_fcl {
-
-using MeshModel = fcl::BVHModel<fcl::RSSd>;
 
 // The nearest surface point of a query point or segment.
 struct MeshNearest {
@@ -56,7 +55,6 @@ class MeshObstacle {
  public:
   explicit MeshObstacle(const TriangleMesh& mesh);
 
-  const std::shared_ptr<MeshModel>& model() const { return model_; }
   bool closed() const { return closed_; }
   bool oriented() const { return oriented_; }
   const Vec3& boxMin() const { return box_min_; }
@@ -66,6 +64,13 @@ class MeshObstacle {
   // Nearest surface point of the segment [a, b] (a point when a == b) if
   // nearer than `limit`; distance 0 when the segment touches or crosses.
   bool nearest(const Vec3& a, const Vec3& b, double limit, MeshNearest* out) const;
+
+  // The box of half extents `half` at X_MB (box frame to mesh frame) and the
+  // surface apart and nearer than `limit`: the distance, p_query on the box,
+  // p_surface and the triangle. False when farther, and when they touch or
+  // overlap (*overlap then set, when given), which GJK cannot measure.
+  bool boxNearest(const Vec3& half, const Eigen::Isometry3d& X_MB, double limit, MeshNearest* out,
+                  bool* overlap = nullptr) const;
 
   // True when [a, b] touches or crosses the surface.
   bool touches(const Vec3& a, const Vec3& b) const;
@@ -104,17 +109,20 @@ class MeshObstacle {
   void touchingAt(const MeshNearest& near, AxisDistance* out) const;
   // The axis distance of a segment that touches or crosses the surface.
   void crossingDistance(const Vec3& a, const Vec3& b, const MeshNearest& near, bool solid, AxisDistance* out) const;
-  // Visits every triangle whose bounding volume lies within `limit` of the
-  // segment [a, b], nearest first; visit(triangle, limit) may lower limit and
-  // returns true to stop.
+  // Visits every triangle whose leaf lies within `limit` of the query,
+  // nearer leaves first; bound(node) is a lower bound of the query's distance
+  // to the node's volume, visit(triangle, limit) may lower limit and returns
+  // true to stop.
+  template <typename Bound, typename Visit>
+  void traverse(const Bound& bound, double& limit, const Visit& visit) const;
+  // The same for the segment [a, b] (a point when a == b).
   template <typename Visit>
   void traverse(const Vec3& a, const Vec3& b, double& limit, const Visit& visit) const;
   bool insideNear(const MeshNearest& nearest) const;
   bool parityInside(const Vec3& p) const;
   double depth(const Vec3& p, MeshNearest* nearest) const;
-  double lowerBound(int node, const Vec3& a, const fcl::RSSd* segment) const;
 
-  std::shared_ptr<MeshModel> model_;
+  RssTree tree_;
   std::vector<Vec3> vertices_;
   std::vector<Eigen::Vector3i> triangles_;
   std::vector<Vec3> face_normals_;

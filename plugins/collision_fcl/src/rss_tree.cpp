@@ -9,8 +9,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bvh_access.h"
-
 namespace narrowgap::collision_fcl {
 namespace {
 
@@ -100,44 +98,43 @@ Extent extentIn(const Mat3& axes, const Corner& corner, int count, double* key) 
   return e;
 }
 
-using Node = fcl::BVNode<fcl::RSSd>;
-
 class TreeBuilder {
  public:
-  TreeBuilder(const Vec3* vertices, const Eigen::Vector3i* triangles, int triangle_count, Node* nodes, unsigned* order)
+  TreeBuilder(const Vec3* vertices, const Eigen::Vector3i* triangles, int triangle_count, RssTree* tree)
       : vertices_(vertices),
         triangles_(triangles),
         count_(triangle_count),
-        nodes_(nodes),
-        order_(order),
+        nodes_(tree->nodes),
+        order_(tree->order.data()),
         key_(static_cast<std::size_t>(triangle_count)) {}
 
-  // Every node, depth first: a node's children are numbered when it is
-  // split, and its left subtree is built before its right, as FCL's
-  // recursion does.
+  // Every node, in pre-order: a node's left subtree is built right after
+  // it, and its right subtree's root, numbered when it is reached, is
+  // written into the node's first_child then.
   void build() {
     struct Task {
-      int id, first, count;
+      int first, count;
+      int parent;  // the node whose right child this is; -1 for a left child (the next node) and the root
     };
-    std::vector<Task> stack = {{0, 0, count_}};
-    int next = 1;
+    // At most 2n - 1 nodes (every leaf holds a triangle); the reserve only
+    // names address space, and the pages past the nodes made are never touched.
+    nodes_.reserve(2 * static_cast<std::size_t>(count_) - 1);
+    std::vector<Task> stack = {{0, count_, -1}};
     while (!stack.empty()) {
       const Task t = stack.back();
       stack.pop_back();
-      Node& node = nodes_[t.id];
+      const int id = static_cast<int>(nodes_.size());
+      if (t.parent >= 0) nodes_[t.parent].first_child = id;
+      RssNode& node = nodes_.emplace_back();  // no reallocation: the reserve holds every node
       double split = 0.0;
       node.bv = fit(t.first, t.count, &split);
       node.first_primitive = t.first;
       node.num_primitives = t.count;
-      if (t.count == 1) {
-        node.first_child = -(static_cast<int>(order_[t.first]) + 1);
-        continue;
-      }
-      node.first_child = next;
-      next += 2;
-      // FCL's partition: those at or below the split move to the front, in
-      // the order FCL's loop leaves them. A key is read once, at its own
-      // position, before anything is swapped there, so the keys stay put.
+      node.first_child = -1;
+      if (t.count <= kLeafTriangles) continue;
+      // In-place partition: those at or below the split move to the front.
+      // A key is read once, at its own position, before anything is swapped
+      // there, so the keys stay put.
       unsigned* primitives = order_ + t.first;
       const double* key = key_.data() + t.first;
       int left = 0;
@@ -147,10 +144,9 @@ class TreeBuilder {
         ++left;
       }
       if (left == 0 || left == t.count) left = t.count / 2;
-      stack.push_back({node.first_child + 1, t.first + left, t.count - left});
-      stack.push_back({node.first_child, t.first, left});
+      stack.push_back({t.first + left, t.count - left, id});
+      stack.push_back({t.first, left, -1});
     }
-    if (next != 2 * count_ - 1) throw std::logic_error("RSS tree: node count is not 2n - 1");
   }
 
  private:
@@ -223,7 +219,7 @@ class TreeBuilder {
   const Vec3* vertices_;
   const Eigen::Vector3i* triangles_;
   int count_;
-  Node* nodes_;
+  std::vector<RssNode>& nodes_;
   unsigned* order_;
   std::vector<double> key_;    // per position in order_: the triangle's key, left by the fit of its node
   std::vector<Vec3> corners_;  // a small node's corners, gathered once for its passes
@@ -231,18 +227,14 @@ class TreeBuilder {
 
 }  // namespace
 
-void buildRssTree(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Eigen::Vector3i>& triangles,
-                  fcl::BVHModel<fcl::RSSd>* model) {
-  const int nv = static_cast<int>(vertices.size());
+RssTree buildRssTree(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Eigen::Vector3i>& triangles) {
   const int nt = static_cast<int>(triangles.size());
   if (nt < 1) throw std::invalid_argument("RSS tree: a mesh without triangles");
-  BvhArrays::allocate(*model, nv, nt, 2 * nt - 1);
-  std::copy(vertices.begin(), vertices.end(), model->vertices);
-  for (int i = 0; i < nt; ++i) model->tri_indices[i].set(triangles[i][0], triangles[i][1], triangles[i][2]);
-  unsigned* order = BvhArrays::primitives(*model);
-  std::iota(order, order + nt, 0U);
-  TreeBuilder(vertices.data(), triangles.data(), nt, BvhArrays::nodes(*model), order).build();
-  model->computeLocalAABB();
+  RssTree tree;
+  tree.order.resize(static_cast<std::size_t>(nt));
+  std::iota(tree.order.begin(), tree.order.end(), 0U);
+  TreeBuilder(vertices.data(), triangles.data(), nt, &tree).build();
+  return tree;
 }
 
 }  // namespace narrowgap::collision_fcl

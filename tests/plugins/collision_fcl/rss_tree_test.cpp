@@ -1,12 +1,13 @@
 // The fcl backend's tree builder (plugins/collision_fcl/src/rss_tree.h),
-// compiled into the test: the tree is laid out as FCL's traversals read it
-// (2n - 1 nodes, children side by side, each triangle in one leaf, a node's
-// primitives its children's), and every node holds every vertex of every
-// triangle below it, on a torus (curved, big enough for sampled axes), a
-// flat grid (zero radii) and a soup with degenerate triangles.
+// compiled into the test: the tree is laid out as the traversals read it
+// (pre-order: a node's left child next, its right child after the left
+// subtree; leaves of 1 to kLeafTriangles triangles, each triangle in one
+// leaf, a node's primitives its children's; fewer than one node a
+// triangle), and every node holds every vertex of every triangle below it,
+// on a torus (curved, big enough for sampled axes), a flat grid (zero radii),
+// a soup with degenerate triangles, and meshes of one to a few triangles.
 #include "rss_tree.h"
 
-#include <fcl/geometry/bvh/BVH_model.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +21,6 @@ namespace narrowgap::collision_fcl {
 namespace {
 
 using Eigen::Vector3d;
-using Model = fcl::BVHModel<fcl::RSSd>;
 
 double pointRssDistance(const Vector3d& p, const fcl::RSSd& rss) {
   const Vector3d local = rss.axis.transpose() * (p - rss.To);
@@ -29,36 +29,31 @@ double pointRssDistance(const Vector3d& p, const fcl::RSSd& rss) {
   return std::sqrt(dx * dx + dy * dy + local.z() * local.z()) - rss.r;
 }
 
-std::shared_ptr<Model> build(const TriangleMesh& mesh) {
-  auto model = std::make_shared<Model>();
-  buildRssTree(mesh.vertices_mm, mesh.triangles, model.get());
-  EXPECT_EQ(model->build_state, fcl::BVH_BUILD_STATE_PROCESSED);
-  EXPECT_EQ(model->num_vertices, static_cast<int>(mesh.vertices_mm.size()));
-  EXPECT_EQ(model->num_tris, static_cast<int>(mesh.triangles.size()));
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(model->tri_indices[i][k], static_cast<std::size_t>(mesh.triangles[i][k]));
-  }
-  for (std::size_t i = 0; i < mesh.vertices_mm.size(); ++i) EXPECT_EQ(model->vertices[i], mesh.vertices_mm[i]);
-  return model;
-}
-
-// The triangles below node `id`, and the worst excess of their vertices
-// over every node's volume on the way (<= 0 when contained).
-std::vector<int> checkSubtree(const Model& model, const TriangleMesh& mesh, int id, double* worst) {
-  const auto& node = model.getBV(id);
+// The triangles below node `id`, in the primitive order, and the worst
+// excess of their vertices over every node's volume on the way (<= 0 when
+// contained); *end: the node after the subtree.
+std::vector<int> checkSubtree(const RssTree& tree, const TriangleMesh& mesh, int id, double* worst, int* end) {
+  const RssNode& node = tree.nodes.at(id);
   std::vector<int> below;
-  if (node.isLeaf()) {
-    EXPECT_EQ(node.num_primitives, 1) << "leaf " << id;
-    below.push_back(node.primitiveId());
+  if (node.first_child < 0) {
+    EXPECT_EQ(node.first_child, -1) << "leaf " << id;
+    EXPECT_GE(node.num_primitives, 1) << "leaf " << id;
+    EXPECT_LE(node.num_primitives, kLeafTriangles) << "leaf " << id;
+    for (int i = 0; i < node.num_primitives; ++i)
+      below.push_back(static_cast<int>(tree.order.at(node.first_primitive + i)));
+    *end = id + 1;
   } else {
-    const auto& left_node = model.getBV(node.leftChild());
-    const auto& right_node = model.getBV(node.rightChild());
-    EXPECT_GT(node.leftChild(), id) << "children come after their parent";
+    EXPECT_GT(node.num_primitives, kLeafTriangles) << "node " << id << " could have been a leaf";
+    const int left = id + 1;
+    int left_end = 0;
+    below = checkSubtree(tree, mesh, left, worst, &left_end);
+    EXPECT_EQ(node.first_child, left_end) << "node " << id << ": the right child follows the left subtree";
+    const RssNode& left_node = tree.nodes.at(left);
+    const RssNode& right_node = tree.nodes.at(node.first_child);
     EXPECT_EQ(left_node.first_primitive, node.first_primitive) << "node " << id;
     EXPECT_EQ(right_node.first_primitive, left_node.first_primitive + left_node.num_primitives) << "node " << id;
     EXPECT_EQ(left_node.num_primitives + right_node.num_primitives, node.num_primitives) << "node " << id;
-    below = checkSubtree(model, mesh, node.leftChild(), worst);
-    const std::vector<int> right = checkSubtree(model, mesh, node.rightChild(), worst);
+    const std::vector<int> right = checkSubtree(tree, mesh, node.first_child, worst, end);
     below.insert(below.end(), right.begin(), right.end());
   }
   for (int t : below) {
@@ -69,16 +64,24 @@ std::vector<int> checkSubtree(const Model& model, const TriangleMesh& mesh, int 
 }
 
 void expectContained(const TriangleMesh& mesh) {
-  const auto model = build(mesh);
-  ASSERT_EQ(model->getNumBVs(), 2 * static_cast<int>(mesh.triangles.size()) - 1);
+  const RssTree tree = buildRssTree(mesh.vertices_mm, mesh.triangles);
+  const int nt = static_cast<int>(mesh.triangles.size());
+  ASSERT_EQ(tree.order.size(), mesh.triangles.size());
   double worst = -std::numeric_limits<double>::infinity();
-  std::vector<int> all = checkSubtree(*model, mesh, 0, &worst);
-  EXPECT_EQ(all.size(), mesh.triangles.size());
+  int end = 0;
+  std::vector<int> all = checkSubtree(tree, mesh, 0, &worst, &end);
+  EXPECT_EQ(end, static_cast<int>(tree.nodes.size())) << "every node is in the root's tree";
+  EXPECT_EQ(tree.nodes[0].first_primitive, 0);
+  EXPECT_EQ(tree.nodes[0].num_primitives, nt);
+  if (nt >= 100) {
+    EXPECT_LT(tree.nodes.size(), mesh.triangles.size()) << "leaves of several triangles";
+  }
+  for (int i = 0; i < nt; ++i) EXPECT_EQ(static_cast<int>(tree.order[i]), all[i]) << "leaves in the primitive order";
   std::sort(all.begin(), all.end());
   for (std::size_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], static_cast<int>(i)) << "each triangle in one leaf";
   EXPECT_LE(worst, 0.0) << "a vertex lies outside its node's volume";
-  for (int i = 0; i < model->getNumBVs(); ++i) {
-    const fcl::RSSd& bv = model->getBV(i).bv;
+  for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+    const fcl::RSSd& bv = tree.nodes[i].bv;
     EXPECT_TRUE((bv.axis.transpose() * bv.axis).isIdentity(1e-9)) << "node " << i;
     EXPECT_NEAR(bv.axis.determinant(), 1.0, 1e-9) << "node " << i;
     EXPECT_GE(bv.r, 0.0);
@@ -121,6 +124,25 @@ TEST(RssTree, EveryNodeHoldsItsTrianglesInASoupWithDegenerateOnes) {
     soup.triangles.emplace_back(base, base + 1, base + 2);
   }
   expectContained(soup);
+}
+
+TEST(RssTree, MeshesOfUpToALeafsTrianglesAreOneLeaf) {
+  for (int n = 1; n <= 2 * kLeafTriangles + 1; ++n) {
+    TriangleMesh strip;
+    for (int i = 0; i <= n; ++i) {
+      strip.vertices_mm.emplace_back(10.0 * i, 0.0, 0.0);
+      strip.vertices_mm.emplace_back(10.0 * i, 10.0, 1.0 * i);
+    }
+    for (int i = 0; i < n; ++i) strip.triangles.emplace_back(2 * i, 2 * i + 2, 2 * i + 1);
+    SCOPED_TRACE(n);
+    expectContained(strip);
+    const std::size_t nodes = buildRssTree(strip.vertices_mm, strip.triangles).nodes.size();
+    if (n <= kLeafTriangles) {
+      EXPECT_EQ(nodes, 1u);
+    } else {
+      EXPECT_GE(nodes, 3u);
+    }
+  }
 }
 
 // The conformance library linked for its reference shapes also holds the
