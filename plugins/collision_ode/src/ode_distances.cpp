@@ -37,7 +37,7 @@ double OdeWorld::sphereAt(const Vec3& p, double r, int obstacle, double m, Shape
   const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
   out->distance_mm = std::numeric_limits<double>::infinity();
   ShapeDistance d;
-  if (roundGeom(p, p, r, obstacle_geoms_[obstacle], mesh, m, &d)) *out = d;
+  if (roundGeom(p, p, r, obstacleGeom(obstacle), mesh, m, &d)) *out = d;
   return out->distance_mm;
 }
 
@@ -99,7 +99,7 @@ bool OdeWorld::meshDistance(const Vec3& a, const Vec3& b, double r, int obstacle
   if (!o.mesh->tree().nearest(o.X_OW * a, o.X_OW * b, r + m + kConfirm_mm, &near)) return false;
   const Vec3 p = a + near.t * (b - a);
   ShapeDistance d;
-  if (roundGeom(p, p, r, obstacle_geoms_[obstacle], true, near.distance_mm - r + kConfirm_mm, &d)) {
+  if (roundGeom(p, p, r, obstacleGeom(obstacle), true, near.distance_mm - r + kConfirm_mm, &d)) {
     if (!(d.distance_mm < m)) return false;
     *out = d;
     return true;
@@ -109,7 +109,7 @@ bool OdeWorld::meshDistance(const Vec3& a, const Vec3& b, double r, int obstacle
   // study): ODE alone, the sphere inflated by the margin, or the axis sampled
   // and refined.
   if ((b - a).norm() > 0.0) return axisSearch(a, b, r, obstacle, false, m, out);
-  return roundGeom(a, a, r, obstacle_geoms_[obstacle], true, m, out);
+  return roundGeom(a, a, r, obstacleGeom(obstacle), true, m, out);
 }
 
 bool OdeWorld::insideMesh(const Vec3& p_W, int obstacle) {
@@ -129,9 +129,10 @@ bool OdeWorld::insideMesh(const Vec3& p_W, int obstacle) {
     dGeomRaySetLength(ray_, length);
     dGeomRaySet(ray_, p_W.x(), p_W.y(), p_W.z(), dir.x(), dir.y(), dir.z());
     int count = 0;
+    const dGeomID target = obstacleGeom(obstacle);  // before the lock: making it may take it
     {
       std::lock_guard<std::mutex> lock(meshLock());
-      count = dCollide(ray_, obstacle_geoms_[obstacle], kMaxContacts, contacts, sizeof(dContactGeom));
+      count = dCollide(ray_, target, kMaxContacts, contacts, sizeof(dContactGeom));
     }
     // The trimesh holds each triangle twice: the reversed copies (indices
     // from triangleCount() on) are not counted. Crossings at the same
@@ -166,7 +167,7 @@ void OdeWorld::interiorEnds(std::initializer_list<Vec3> ends, double r, int obst
     ShapeDistance s;
     bool hit = false;
     for (double rho = start; !hit && rho < 4.0 * o.mesh->diagonal() + 4.0 * kPad_mm; rho *= kGrowth) {
-      hit = roundGeom(p, p, 0.0, obstacle_geoms_[obstacle], true, rho, &s);
+      hit = roundGeom(p, p, 0.0, obstacleGeom(obstacle), true, rho, &s);
     }
     if (!hit) continue;
     const double dist = std::max(s.distance_mm, 0.0);
@@ -197,7 +198,7 @@ bool OdeWorld::roundObstacle(const Vec3& a, const Vec3& b, double r, int obstacl
   } else if (o.type == ShapeType::kBox) {
     // ODE's capsule-box is exact when separated; overlapping, its depth is
     // that of one axis point, not the deepest.
-    found = roundGeom(a, b, r, obstacle_geoms_[obstacle], false, m, &best);
+    found = roundGeom(a, b, r, obstacleGeom(obstacle), false, m, &best);
     if (found && best.distance_mm <= 0.0) found = axisSearch(a, b, r, obstacle, true, m, &best);
   } else {
     // Cylinders: no capsule-cylinder collider in ODE without libccd.
@@ -212,7 +213,7 @@ double OdeWorld::sphereOrCapsule(const Vec3& a, const Vec3& b, double r, int obs
   const bool mesh = model_->obstacles[obstacle].type == ShapeType::kMesh;
   out->distance_mm = std::numeric_limits<double>::infinity();
   ShapeDistance d;
-  if (roundGeom(a, b, r, obstacle_geoms_[obstacle], mesh, m, &d)) *out = d;
+  if (roundGeom(a, b, r, obstacleGeom(obstacle), mesh, m, &d)) *out = d;
   return out->distance_mm;
 }
 
@@ -243,7 +244,7 @@ bool OdeWorld::probeObstacle(const Probe& probe, int obstacle, double m, ShapeDi
   const ObstacleModel& o = model_->obstacles[obstacle];
   bool found = false;
   ShapeDistance best;
-  found = boxTarget(probe, obstacle_geoms_[obstacle], o.type == ShapeType::kMesh, m, &best);
+  found = boxTarget(probe, obstacleGeom(obstacle), o.type == ShapeType::kMesh, m, &best);
   for (const auto& [e0, e1] : boxEdges(probe.half_mm)) {
     ShapeDistance d;
     if (roundObstacle(probe.X_WS * e0, probe.X_WS * e1, 0.0, obstacle, m, &d) &&
@@ -262,12 +263,35 @@ bool OdeWorld::nearestToProbe(const Probe& probe, double limit, ShapeDistance* o
   double m = bounded ? std::max(limit, 0.0) + kPad_mm : model_->options.margin_mm;
   const double cap = bounded ? m : upperBound(probe) + kPad_mm;
   m = std::min(m, cap);
+  // The probe's bounding sphere, to order the candidates by the distance to
+  // their boxes: the nearest are measured first, and the best so far cuts
+  // the rest short (a mesh farther than it is never handed to ODE, nor its
+  // trimesh built). The least distance wins, the lowest index among equals,
+  // as in index order.
+  const Vec3 centre = probe.box ? Vec3(probe.X_WS.translation()) : Vec3(0.5 * (probe.a + probe.b));
+  const double reach = probe.box ? probe.half_mm.norm() : 0.5 * (probe.b - probe.a).norm() + probe.radius_mm;
   for (;;) {
     bool found = false;
     ShapeDistance best;
+    near_.clear();
     for (int o : candidates(probe, m)) {
+      dReal aabb[6];  // min x, max x, min y, ...
+      dGeomGetAABB(space_geoms_[o], aabb);
+      const Vec3 lo(aabb[0], aabb[2], aabb[4]);
+      const Vec3 hi(aabb[1], aabb[3], aabb[5]);
+      const Vec3 gap = (lo - centre).cwiseMax(centre - hi).cwiseMax(0.0);
+      near_.emplace_back(gap.norm() - reach, o);
+    }
+    std::sort(near_.begin(), near_.end());
+    for (const auto& [lower, o] : near_) {
+      const double cut = found ? std::min(m, std::max(best.distance_mm, 0.0) + kPad_mm) : m;
+      if (found && lower > cut) break;
+      // A primitive is measured with the margin as before (ODE's inflated
+      // closed forms round differently with another), a mesh with the cut.
+      const bool mesh = model_->obstacles[o].type == ShapeType::kMesh;
       ShapeDistance d;
-      if (probeObstacle(probe, o, m, &d) && (!found || d.distance_mm < best.distance_mm)) {
+      if (probeObstacle(probe, o, mesh ? cut : m, &d) &&
+          (!found || d.distance_mm < best.distance_mm || (d.distance_mm == best.distance_mm && o < best.obstacle))) {
         best = d;
         best.obstacle = o;
         found = true;

@@ -50,12 +50,24 @@ OdeMesh::OdeMesh(const TriangleMesh& mesh) {
   for (std::size_t i = 0; closed_ && i < edges.size(); i += 2) {
     closed_ = edges[i] == edges[i + 1] && (i + 2 == edges.size() || edges[i + 2] != edges[i]);
   }
+}
 
-  OdeThread::ensure();
-  std::lock_guard<std::mutex> lock(meshLock());
-  two_sided_ = dGeomTriMeshDataCreate();
-  dGeomTriMeshDataBuildDouble(two_sided_, vertices_.data(), 3 * sizeof(dReal), n, two_sided_indices_.data(),
-                              static_cast<int>(two_sided_indices_.size()), 3 * sizeof(dTriIndex));
+dTriMeshDataID OdeMesh::twoSided() const {
+  std::call_once(built_, [this] {
+    OdeThread::ensure();
+    std::lock_guard<std::mutex> lock(meshLock());
+    dTriMeshDataID data = dGeomTriMeshDataCreate();
+    try {
+      dGeomTriMeshDataBuildDouble(data, vertices_.data(), 3 * sizeof(dReal), static_cast<int>(vertices_.size() / 3),
+                                  two_sided_indices_.data(), static_cast<int>(two_sided_indices_.size()),
+                                  3 * sizeof(dTriIndex));
+    } catch (...) {  // ODE's error handler throws (ode_runtime.h); the next call tries again
+      dGeomTriMeshDataDestroy(data);
+      throw;
+    }
+    two_sided_ = data;
+  });
+  return two_sided_;
 }
 
 OdeMesh::~OdeMesh() {

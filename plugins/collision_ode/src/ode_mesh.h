@@ -1,5 +1,6 @@
 // A triangle mesh obstacle as ODE sees it, built once and shared by every
-// clone (read-only after construction; collisions on it hold meshLock()).
+// clone (read-only after construction but for ODE's trimesh data, built on
+// first use; collisions on it hold meshLock()).
 //
 // ODE's sphere and capsule trimesh colliders skip a triangle when the probe's
 // centre lies behind its plane, so a single trimesh is a one-sided surface.
@@ -11,11 +12,18 @@
 // solid (inside tests by ray parity, in OdeWorld). The plugin's own tree over
 // the triangles (mesh_tree.h) finds where a probe is nearest to the mesh, so
 // that ODE is asked there only.
+//
+// ODE's trimesh data (OPCODE's tree over the two-sided triangles, about
+// 1.5 us a mesh triangle) is built when a query first needs it, once for every
+// clone: a mesh no probe comes near (in a product scene, most of them) costs
+// only our tree. The broad phase stands in a box for the mesh until then
+// (OdeWorld).
 #pragma once
 
 #include <ode/ode.h>
 
 #include <Eigen/Core>
+#include <mutex>
 #include <vector>
 
 #include "mesh_tree.h"
@@ -30,7 +38,9 @@ class OdeMesh {
   OdeMesh(const OdeMesh&) = delete;
   OdeMesh& operator=(const OdeMesh&) = delete;
 
-  dTriMeshDataID twoSided() const { return two_sided_; }
+  // ODE's trimesh data, built on the first call (thread-safe; the caller must
+  // not hold meshLock(), which the build takes).
+  dTriMeshDataID twoSided() const;
   bool closed() const { return closed_; }
   // The mesh's triangles; the trimesh's triangle i + triangleCount() is triangle i reversed.
   int triangleCount() const { return static_cast<int>(two_sided_indices_.size() / 6); }
@@ -45,7 +55,8 @@ class OdeMesh {
  private:
   std::vector<dReal> vertices_;
   std::vector<dTriIndex> two_sided_indices_;
-  dTriMeshDataID two_sided_ = nullptr;
+  mutable std::once_flag built_;
+  mutable dTriMeshDataID two_sided_ = nullptr;
   bool closed_ = false;
   MeshTree tree_;
   Eigen::Vector3d any_vertex_ = Eigen::Vector3d::Zero();

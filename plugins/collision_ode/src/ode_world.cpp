@@ -79,7 +79,22 @@ OdeWorld::~OdeWorld() {
   for (dGeomID g : grown_boxes_) {
     if (g) dGeomDestroy(g);
   }
-  if (space_) dSpaceDestroy(space_);  // destroys the obstacle geoms in it
+  for (std::size_t i = 0; i < obstacle_geoms_.size(); ++i) {  // the trimeshes made, outside the space
+    if (model_->obstacles[i].type == ShapeType::kMesh && obstacle_geoms_[i]) dGeomDestroy(obstacle_geoms_[i]);
+  }
+  if (space_) dSpaceDestroy(space_);  // destroys the other obstacle geoms and the meshes' boxes in it
+}
+
+dGeomID OdeWorld::obstacleGeom(int obstacle) {
+  dGeomID& g = obstacle_geoms_[obstacle];
+  if (!g) {  // a mesh not yet asked about in this world
+    const dTriMeshDataID data = model_->obstacles[obstacle].mesh->twoSided();  // built once, for every clone
+    std::lock_guard<std::mutex> lock(meshLock());
+    g = dCreateTriMesh(nullptr, data, nullptr, nullptr, nullptr);
+    setPose(g, scene().obstacles[obstacle].X_WO);
+    dGeomSetData(g, &obstacle_index_[obstacle]);
+  }
+  return g;
 }
 
 void OdeWorld::makeGeoms() {
@@ -108,12 +123,25 @@ void OdeWorld::makeGeoms() {
       case ShapeType::kCylinder:
         g = dCreateCylinder(space_, s.radius_mm, s.length_mm);
         break;
-      case ShapeType::kMesh:
-        g = dCreateTriMesh(space_, o.mesh->twoSided(), nullptr, nullptr, nullptr);
+      case ShapeType::kMesh: {
+        // In the broad phase, the box of the mesh's bounds in its own frame:
+        // the world box ODE would give the trimesh (its bounds' box, turned).
+        // The trimesh is made when a query first needs it (obstacleGeom).
+        const Vec3 size = o.mesh->boxMax() - o.mesh->boxMin();
+        Eigen::Isometry3d X_WB = source.X_WO;
+        X_WB.translate(0.5 * (o.mesh->boxMin() + o.mesh->boxMax()));
+        const dGeomID proxy = dCreateBox(space_, size.x(), size.y(), size.z());
+        setPose(proxy, X_WB);
+        dGeomSetData(proxy, &obstacle_index_[i]);
+        space_geoms_.push_back(proxy);
         break;
+      }
     }
-    setPose(g, source.X_WO);
-    dGeomSetData(g, &obstacle_index_[i]);
+    if (g) {
+      setPose(g, source.X_WO);
+      dGeomSetData(g, &obstacle_index_[i]);
+      space_geoms_.push_back(g);
+    }
     obstacle_geoms_.push_back(g);
   }
   for (const BodyShape& body_shape : body().shapes) {
@@ -261,15 +289,15 @@ bool OdeWorld::segmentTouches(const Eigen::Vector3d& a_W, const Eigen::Vector3d&
   for (int o : candidates(probe, kPad_mm)) {
     const ObstacleModel& ob = model_->obstacles[o];
     if (ob.type != ShapeType::kMesh) {
-      if (pointInPrimitive(a_W, o) || pointInPrimitive(b_W, o) || rayHits(a_W, b_W, obstacle_geoms_[o], false)) {
+      if (pointInPrimitive(a_W, o) || pointInPrimitive(b_W, o) || rayHits(a_W, b_W, obstacleGeom(o), false)) {
         return true;
       }
       continue;
     }
-    if (rayHits(a_W, b_W, obstacle_geoms_[o], true)) return true;
+    if (rayHits(a_W, b_W, obstacleGeom(o), true)) return true;
     for (const Vec3& p : {a_W, b_W}) {
       ShapeDistance d;
-      if (roundGeom(p, p, 0.0, obstacle_geoms_[o], true, kTouch_mm, &d)) return true;
+      if (roundGeom(p, p, 0.0, obstacleGeom(o), true, kTouch_mm, &d)) return true;
     }
     if (model_->options.solid_meshes && ob.mesh->closed() && insideMesh(a_W, o)) return true;
   }

@@ -151,6 +151,10 @@ class OdeWorld final : public CollisionBackend {
   bool insideMesh(const Vec3& p_W, int obstacle);
   bool pointInPrimitive(const Vec3& p_W, int obstacle) const;
   bool rayHits(const Vec3& a_W, const Vec3& b_W, dGeomID target, bool mesh);
+  // The obstacle's geom; a mesh's trimesh is made on the first call (and
+  // ODE's data for it built then, once for every clone). Not to be called
+  // holding meshLock().
+  dGeomID obstacleGeom(int obstacle);
   // Obstacles whose boxes meet the probe grown by m (every one without the broad phase).
   const std::vector<int>& candidates(const Probe& probe, double m);
   double upperBound(const Probe& probe) const;
@@ -158,15 +162,19 @@ class OdeWorld final : public CollisionBackend {
   std::shared_ptr<const WorldModel> model_;
   std::vector<Probe> body_;  // the current poses
   dSpaceID space_ = nullptr;
-  std::vector<int> obstacle_index_;      // what each obstacle geom's data points at
-  std::vector<dGeomID> obstacle_geoms_;  // meshes: the two-sided trimesh (a ray meets each crossing twice)
-  std::vector<dGeomID> body_geoms_;      // plain body shapes, for self pairs
+  std::vector<int> obstacle_index_;  // what each obstacle geom's data points at
+  // Meshes: the two-sided trimesh (a ray meets each crossing twice), made on
+  // first use and kept out of space_, where a box stands for it.
+  std::vector<dGeomID> obstacle_geoms_;
+  std::vector<dGeomID> space_geoms_;  // each obstacle's geom in space_ (a mesh's box)
+  std::vector<dGeomID> body_geoms_;   // plain body shapes, for self pairs
   dGeomID probe_sphere_ = nullptr;
   dGeomID probe_capsule_ = nullptr;
   dGeomID bound_ = nullptr;  // a sphere around a probe, for the broad phase
   std::array<dGeomID, 3> grown_boxes_{};
   dGeomID ray_ = nullptr;
   std::vector<int> candidates_;
+  std::vector<std::pair<double, int>> near_;  // nearestToProbe's candidates by their boxes' distance
   std::vector<unsigned> stamp_;
   unsigned stamp_now_ = 0;
 };
