@@ -19,21 +19,6 @@ using nlohmann::json;
 // Rounded to keep the page small: 0.01 mm is far below what a screen shows.
 double round(double v, double step) { return std::round(v / step) * step; }
 
-json surfaceJson(const SurfaceMesh& m) {
-  // Reserved: a scene's surfaces are most of the page, and grown by doubling
-  // they would be copied and their memory touched afresh at every step.
-  json positions = json::array(), indices = json::array();
-  positions.get_ref<json::array_t&>().reserve(3 * m.positions_mm.size());
-  indices.get_ref<json::array_t&>().reserve(m.indices.size());
-  for (const auto& p : m.positions_mm)
-    for (int c = 0; c < 3; ++c) positions.push_back(round(p[c], 0.01));
-  for (std::uint32_t i : m.indices) indices.push_back(i);
-  json out = json::object();
-  out["positions"] = std::move(positions);
-  out["indices"] = std::move(indices);
-  return out;
-}
-
 json matrixJson(const Eigen::Isometry3d& X) {
   json out = json::array();
   for (int col = 0; col < 4; ++col)
@@ -93,14 +78,6 @@ json motionJson(const ViewerContent& c, const ViewerMotion& motion) {
   return out;
 }
 
-json obstacleJson(const Obstacle& o) {
-  json entry = surfaceJson(tessellate(o.shape, kObstacleSegments));
-  entry["name"] = o.name;
-  entry["shape"] = shapeTypeName(o.shape.type);
-  entry["matrix"] = matrixJson(o.X_WO);
-  return entry;
-}
-
 // v rounded to 0.01 as JSON text: the integer of hundredths written out,
 // the way JSON reads back the same value as round(v, 0.01) to the last bit
 // or two (a tenth of what nlohmann's shortest-double printer costs).
@@ -142,6 +119,14 @@ void appendSurfaceText(std::string& out, const SurfaceMesh& m) {
     out.append(digits, end);
   }
   out += ']';
+}
+
+// A body shape's surface as a document, from the same text: one writer.
+json surfaceJson(const SurfaceMesh& m) {
+  std::string text = "{";
+  appendSurfaceText(text, m);
+  text += '}';
+  return json::parse(text);
 }
 
 void checkContent(const ViewerContent& c) {
@@ -188,12 +173,9 @@ json viewerJsonWithoutObstacles(const ViewerContent& c) {
 }  // namespace
 
 json viewerJson(const ViewerContent& c) {
-  checkContent(c);
-  json obstacles = json::array();
-  for (const Obstacle& o : c.scene->obstacles) obstacles.push_back(obstacleJson(o));
-  json out = viewerJsonWithoutObstacles(c);
-  out["obstacles"] = std::move(obstacles);
-  return out;
+  std::string text;
+  appendViewerJson(text, c);
+  return json::parse(text);
 }
 
 void appendViewerJson(std::string& out, const ViewerContent& c) {

@@ -11,6 +11,7 @@
 #include "narrowgap/manikin/builder.h"
 #include "narrowgap/manikin/kinematics.h"
 #include "narrowgap/report/html_report.h"
+#include "narrowgap/report/tessellation.h"
 #include "narrowgap/report/viewer_data.h"
 #include "narrowgap/run/progress.h"
 
@@ -100,11 +101,13 @@ TEST(ViewerData, PosesAreForwardKinematics) {
   EXPECT_THROW(viewerJson(content), std::invalid_argument);
 }
 
-// The page's viewer text (appendViewerJson, surfaces written without a
-// JSON document) reads back as viewerJson's value: every key, the same
-// numbers to 1e-9 (hundredths written as integers: -0.05, 12.3, 400), and a
-// name that needs escaping.
-TEST(ViewerData, TextIsTheDocumentsValue) {
+// The page's viewer text (appendViewerJson, surfaces written as text, not
+// built as a JSON document) holds the scene as tessellate() makes it: every
+// obstacle's positions to the hundredth (hundredths written as integers:
+// -0.05, 12.3, 400; 0.0049 reads 0), its indices, its placement, and a name
+// that needs escaping; the body shapes the same way; text appended to what
+// is there.
+TEST(ViewerData, TextHoldsTheScenesSurfaces) {
   const auto model = buildDefaultManikin(1755.0);
   SceneGeometry scene;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -121,30 +124,41 @@ TEST(ViewerData, TextIsTheDocumentsValue) {
   content.scene = &scene;
   const Eigen::VectorXd q = standingConfiguration(*model, {0, 0}, 0.0);
   content.motions = {{"test", {q}}};
-  const json document = viewerJson(content);
-  std::string text = "[1,";  // appended to what is there
+  std::string text = "[1,";
   appendViewerJson(text, content);
   text += "]";
   const json read = json::parse(text).at(1);
-  ASSERT_EQ(read.size(), document.size());
-  for (const auto& [key, value] : document.items()) {
-    ASSERT_TRUE(read.contains(key)) << key;
-    if (key != "obstacles") {
-      EXPECT_EQ(read[key], value) << key;
+  EXPECT_EQ(read, viewerJson(content));
+  const auto expectSurface = [](const json& entry, const SurfaceMesh& m, const std::string& what) {
+    ASSERT_EQ(entry["positions"].size(), 3 * m.positions_mm.size()) << what;
+    for (std::size_t v = 0; v < m.positions_mm.size(); ++v) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(entry["positions"][3 * v + c].get<double>(), m.positions_mm[v][c], 0.005 + 1e-9)
+            << what << " vertex " << v;
+        EXPECT_NEAR(entry["positions"][3 * v + c].get<double>() * 100.0,
+                    std::round(entry["positions"][3 * v + c].get<double>() * 100.0), 1e-6)
+            << what << ": hundredths";
+      }
     }
-  }
+    EXPECT_EQ(entry["indices"].get<std::vector<std::uint32_t>>(), m.indices) << what;
+  };
   ASSERT_EQ(read["obstacles"].size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    const json& a = document["obstacles"][i];
-    const json& b = read["obstacles"][i];
-    EXPECT_EQ(b["name"], a["name"]);
-    EXPECT_EQ(b["shape"], a["shape"]);
-    EXPECT_EQ(b["matrix"], a["matrix"]);
-    EXPECT_EQ(b["indices"], a["indices"]);
-    ASSERT_EQ(b["positions"].size(), a["positions"].size());
-    for (std::size_t k = 0; k < a["positions"].size(); ++k) {
-      EXPECT_NEAR(b["positions"][k].get<double>(), a["positions"][k].get<double>(), 1e-9) << "obstacle " << i;
+    const Obstacle& o = scene.obstacles[i];
+    const json& entry = read["obstacles"][i];
+    EXPECT_EQ(entry["name"], o.name);
+    EXPECT_EQ(entry["shape"], shapeTypeName(o.shape.type));
+    for (int col = 0; col < 4; ++col) {
+      for (int row = 0; row < 4; ++row)
+        EXPECT_EQ(entry["matrix"][4 * col + row].get<double>(), o.X_WO.matrix()(row, col));
     }
+    expectSurface(entry, tessellate(o.shape, kObstacleSegments), o.name);
+  }
+  EXPECT_EQ(read["obstacles"][2]["positions"][0], -0.05);
+  EXPECT_EQ(read["obstacles"][2]["positions"][4], 0.0);
+  ASSERT_EQ(read["shapes"].size(), model->body.shapes.size());
+  for (std::size_t s = 0; s < model->body.shapes.size(); ++s) {
+    expectSurface(read["shapes"][s], tessellate(model->body.shapes[s].shape, 20), model->body.shapes[s].link_name);
   }
 }
 

@@ -38,13 +38,14 @@ inline constexpr double kViewerClearanceCutoffMm = 100.0;
 // shape, hand, positions, indices}], motions [{label, poses, clearance,
 // fingertip}], path, gap. Positions are mm in the shape's frame, flat xyz;
 // matrix is 4x4 column-major; poses[k] holds per shape x, y, z, qx, qy, qz, qw.
-nlohmann::json viewerJson(const ViewerContent& content);
-
-// The same value as viewerJson(content), as JSON text appended to `out`
-// (numbers may be written shorter), the scene's surfaces written straight
-// as text instead of built as a JSON document first: they are most of a big
-// scene's page (bench/scale.py at 984,800 triangles, 200,000 drawn: writing
-// the result folder 0.31 -> 0.23 s, report.html 12.4 -> 10.2 MB).
+// Appended to `out` as JSON text, the scene's surfaces written straight as
+// text (coordinates as hundredths) instead of built as a JSON document
+// first: they are most of a big scene's page (bench/scale.py at 984,800
+// triangles, 200,000 drawn: writing the result folder 0.31 -> 0.23 s,
+// report.html 12.4 -> 10.2 MB).
 void appendViewerJson(std::string& out, const ViewerContent& content);
+
+// The same, read back as a document (for tests and tools).
+nlohmann::json viewerJson(const ViewerContent& content);
 
 }  // namespace narrowgap
