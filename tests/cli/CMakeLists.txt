@@ -14,6 +14,7 @@ narrowgap_add_test(cli_test
     cli_output_test.cpp
     cli_interrupt_test.cpp
     cli_limits_test.cpp
+    cli_batch_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(cli_test PRIVATE

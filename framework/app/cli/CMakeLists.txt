@@ -6,7 +6,8 @@ add_executable(narrowgap
   cmd_run.cpp
   cmd_validate.cpp
   cmd_plugins.cpp
-  cmd_compare.cpp)
+  cmd_compare.cpp
+  cmd_batch.cpp)
 target_link_libraries(narrowgap PRIVATE narrowgap::app CLI11::CLI11)
 target_compile_definitions(narrowgap PRIVATE NARROWGAP_VERSION="${PROJECT_VERSION}")
 set_target_properties(narrowgap PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -32,6 +32,7 @@ Subcommand addRunCommand(CLI::App& parent);
 Subcommand addValidateCommand(CLI::App& parent);
 Subcommand addPluginsCommand(CLI::App& parent);
 Subcommand addCompareCommand(CLI::App& parent);
+Subcommand addBatchCommand(CLI::App& parent);
 
 // Shared by the study commands (common.cpp).
 

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       "SIGTERM.\n"
       "Run `narrowgap <command> --help` for a command's options.");
   const Subcommand commands[] = {addRunCommand(app), addValidateCommand(app), addPluginsCommand(app),
-                                 addCompareCommand(app)};
+                                 addCompareCommand(app), addBatchCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -16,11 +16,13 @@ set(assets_dir ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 set(report_assets
   kReportHtml=${assets_dir}/report.html
   kComparisonHtml=${assets_dir}/comparison.html
+  kBatchHtml=${assets_dir}/batch.html
   kReportCss=${assets_dir}/report.css
   kChartsJs=${assets_dir}/charts.js
   kViewerJs=${assets_dir}/viewer.js
   kReportJs=${assets_dir}/report.js
   kComparisonJs=${assets_dir}/comparison.js
+  kBatchJs=${assets_dir}/batch.js
   kThreeJs=${NARROWGAP_THREE_JS}
   kOrbitControlsJs=${NARROWGAP_THREE_ORBIT_CONTROLS})
 set(asset_files)

@@ -1,4 +1,5 @@
 target_sources(narrowgap_app PRIVATE
+  batch.cpp
   benchmark_log.cpp
   compare.cpp
   interrupt.cpp
@@ -7,5 +8,6 @@ target_sources(narrowgap_app PRIVATE
   output_write.cpp
   progress.cpp
   result_writer.cpp
+  stack_runs.cpp
   study_runner.cpp
   study_setup.cpp)

@@ -18,62 +18,14 @@
 #include "narrowgap/run/output_folder.h"
 #include "narrowgap/run/progress.h"
 #include "narrowgap/run/study_runner.h"
+#include "stack_runs.h"
 
 namespace narrowgap {
 namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
-
-struct StackName {
-  std::string collision, ik, planner;
-  std::string label() const { return collision + "/" + ik + "/" + planner; }
-  std::string folder() const { return collision + "-" + ik + "-" + planner; }
-};
-
-StackName parseStack(const std::string& text) {
-  StackName s;
-  std::stringstream in(text);
-  std::vector<std::string> parts;
-  for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
-  if (parts.size() != 3 || std::any_of(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); })) {
-    throw InputError("", 0, "--stacks",
-                     "expected collision/ik/planner plugin names such as fcl/ceres/ompl, got '" + text + "'");
-  }
-  return {parts[0], parts[1], parts[2]};
-}
-
-// The study with another stack: options are kept where the plugin is the
-// study's own, dropped otherwise (they belong to that plugin).
-Study withStack(const Study& study, const StackName& stack, std::uint64_t seed) {
-  Study s = study;
-  const auto swap = [](StackEntry& entry, const std::string& plugin) {
-    if (entry.plugin != plugin) entry = StackEntry{plugin, {}, entry.where};
-  };
-  swap(s.stack.collision, stack.collision);
-  swap(s.stack.ik, stack.ik);
-  swap(s.stack.planner, stack.planner);
-  s.parameters.seed = seed;
-  return s;
-}
-
-std::optional<double> number(const json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? std::optional<double>(j[key].get<double>()) : std::nullopt;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-json statsJson(const std::vector<double>& v) {
-  if (v.empty()) return {{"median", nullptr}, {"min", nullptr}, {"max", nullptr}};
-  return {{"median", median(v)},
-          {"min", *std::min_element(v.begin(), v.end())},
-          {"max", *std::max_element(v.begin(), v.end())}};
-}
+using namespace stack_runs;
 
 std::string cell(const json& stats, int precision) {
   if (stats["median"].is_null()) return "-";
@@ -101,15 +53,6 @@ std::string cell(const json& stats, int precision) {
   throw Interrupted(stop.signalNumber(), text);
 }
 
-std::string isoTimeNow() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  std::ostringstream s;
-  s << std::put_time(&utc, "%Y-%m-%dT%H:%M:%S");
-  return s.str();
-}
-
 // The stacks of --stacks, every plugin they name known: unknown plugins are
 // bad input, found before anything runs.
 std::vector<StackName> checkedStacks(const CompareSettings& settings, const PluginRegistry& registry) {
@@ -119,11 +62,7 @@ std::vector<StackName> checkedStacks(const CompareSettings& settings, const Plug
   }
   std::vector<StackName> stacks;
   for (const auto& text : settings.stacks) stacks.push_back(parseStack(text));
-  for (const auto& s : stacks) {
-    registry.require(PluginKind::kCollision, s.collision, {"--stacks", 0});
-    registry.require(PluginKind::kIk, s.ik, {"--stacks", 0});
-    registry.require(PluginKind::kPlanner, s.planner, {"--stacks", 0});
-  }
+  requireStacks(stacks, registry, "--stacks");
   return stacks;
 }
 
@@ -217,6 +156,7 @@ std::string benchmarkLog(const Study& study, const CompareSettings& settings, co
                          std::chrono::steady_clock::time_point started, const std::vector<StackName>& stacks,
                          const std::vector<StackRun>& rows) {
   std::vector<std::string> labels;
+  labels.reserve(stacks.size());
   for (const StackName& stack : stacks) labels.push_back(stack.label());
   BenchmarkExperiment experiment;
   experiment.name = study.name;
@@ -252,7 +192,7 @@ void printTable(std::ostream& log, const json& table, const fs::path& output_dir
 void compareStacks(const Study& study, const PluginRegistry& registry, const CompareSettings& settings) {
   const std::vector<StackName> stacks = checkedStacks(settings, registry);
   std::ostream* log = settings.quiet ? nullptr : settings.log;
-  const OutputFolder folder = openCompareFolder(settings.output_dir, settings.force);
+  const OutputFolder folder = openTableFolder(settings.output_dir, OutputKind::kCompare, settings.force);
 
   const auto started = std::chrono::steady_clock::now();
   const std::string started_at = isoTimeNow();
@@ -302,12 +242,12 @@ void compareStacks(const Study& study, const PluginRegistry& registry, const Com
   const std::string benchmark_log = benchmarkLog(study, settings, started_at, started, stacks, p.rows);
   const json comparison = {{"study", study.name}, {"stacks", table}, {"runs", runs.runs}};
   stopIfAsked("compare, before its table");
-  finishCompareFolder(folder,
-                      {{"comparison.json", comparison.dump(2) + "\n"},
-                       {"comparison.csv", runs.csv},
-                       {"comparison.log", benchmark_log},
-                       {"comparison.html", comparisonHtml(comparison)}},
-                      runs.folders);
+  finishTableFolder(folder, OutputKind::kCompare,
+                    {{"comparison.json", comparison.dump(2) + "\n"},
+                     {"comparison.csv", runs.csv},
+                     {"comparison.log", benchmark_log},
+                     {"comparison.html", comparisonHtml(comparison)}},
+                    runs.folders);
   if (log) printTable(*log, table, settings.output_dir);
 }
 

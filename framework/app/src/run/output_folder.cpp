@@ -78,7 +78,8 @@ const std::vector<std::string>& outputFileNames(OutputKind kind) {
                                                "result.glb"};
   static const std::vector<std::string> compare = {"comparison.json", "comparison.csv", "comparison.log",
                                                    "comparison.html"};
-  return kind == OutputKind::kRun ? run : compare;
+  static const std::vector<std::string> batch = {"batch.json", "batch.csv", "batch.html"};
+  return kind == OutputKind::kRun ? run : kind == OutputKind::kCompare ? compare : batch;
 }
 
 OutputFolder inspectOutputFolder(const fs::path& dir, OutputKind kind) {

@@ -40,13 +40,23 @@ bool isMountPoint(const fs::path& dir) {
 
 }  // namespace
 
-const char* kindName(OutputKind kind) { return kind == OutputKind::kRun ? "run" : "compare"; }
+const char* kindName(OutputKind kind) {
+  switch (kind) {
+    case OutputKind::kRun:
+      return "run";
+    case OutputKind::kCompare:
+      return "compare";
+    case OutputKind::kBatch:
+      return "batch";
+  }
+  return "run";
+}
 
 std::string systemReason(int error) { return std::strerror(error); }
 
 std::string markerText(const Marker& m) {
   json j = {{"narrowgap", NARROWGAP_VERSION}, {"kind", kindName(m.kind)}, {"complete", m.complete}, {"files", m.files}};
-  if (m.kind == OutputKind::kCompare) j["runs"] = m.runs;
+  if (m.kind != OutputKind::kRun) j["runs"] = m.runs;
   return j.dump(2) + "\n";
 }
 
@@ -67,8 +77,15 @@ std::optional<Marker> readMarker(const fs::path& dir) {
   }
   Marker m;
   const std::string kind = j["kind"].get<std::string>();
-  if (kind != "run" && kind != "compare") return std::nullopt;
-  m.kind = kind == "run" ? OutputKind::kRun : OutputKind::kCompare;
+  if (kind == "run") {
+    m.kind = OutputKind::kRun;
+  } else if (kind == "compare") {
+    m.kind = OutputKind::kCompare;
+  } else if (kind == "batch") {
+    m.kind = OutputKind::kBatch;
+  } else {
+    return std::nullopt;
+  }
   m.complete = j.value("complete", false);
   for (const json& f : j["files"]) {
     if (f.is_string() && plainName(f.get<std::string>())) m.files.push_back(f.get<std::string>());
@@ -180,6 +197,7 @@ std::optional<std::string> partialOf(const std::string& name) {
 }
 
 bool isLegacyResult(const fs::path& dir, const std::vector<std::string>& entries, OutputKind kind) {
+  if (kind == OutputKind::kBatch) return false;  // batch folders have always been marked
   const std::string main = kind == OutputKind::kRun ? "result.json" : "comparison.json";
   if (std::find(entries.begin(), entries.end(), main) == entries.end()) return false;
   std::error_code ec;

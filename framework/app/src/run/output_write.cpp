@@ -151,13 +151,13 @@ void writeOutputFilesUnguarded(const fs::path& dir, OutputKind kind, const Outpu
   }
 }
 
-OutputFolder openCompareFolderUnguarded(const fs::path& dir, bool force) {
-  OutputFolder f = checkOutputFolder(dir, OutputKind::kCompare, force);
+OutputFolder openTableFolderUnguarded(const fs::path& dir, OutputKind kind, bool force) {
+  OutputFolder f = checkOutputFolder(dir, kind, force);
   const WriteGuard guard;
-  cleanStaleScratch(f, OutputKind::kCompare);
+  cleanStaleScratch(f, kind);
   makeFolder(f, f.target);
   std::error_code ec;
-  for (const auto& name : ownFiles(f, OutputKind::kCompare)) {
+  for (const auto& name : ownFiles(f, kind)) {
     fs::remove(f.target / name, ec);
     fs::remove(f.target / (name + ".partial"), ec);
   }
@@ -166,13 +166,23 @@ OutputFolder openCompareFolderUnguarded(const fs::path& dir, bool force) {
     if (fs::exists(f.target / run / kResultMarkerName, ec)) runs.push_back(run);
   }
   f.previous_runs = runs;
-  writeMarker(f.target, Marker{OutputKind::kCompare, false, outputFileNames(OutputKind::kCompare), runs});
+  writeMarker(f.target, Marker{kind, false, outputFileNames(kind), runs});
   f.exists = true;
   return f;
 }
 
-void finishCompareFolderUnguarded(const OutputFolder& f, const OutputFiles& table,
-                                  const std::vector<std::string>& runs) {
+void recordTableRunsUnguarded(OutputFolder& f, OutputKind kind, const std::vector<std::string>& runs) {
+  for (const auto& run : runs) {
+    if (std::find(f.previous_runs.begin(), f.previous_runs.end(), run) == f.previous_runs.end()) {
+      f.previous_runs.push_back(run);
+    }
+  }
+  const WriteGuard guard;
+  writeMarker(f.target, Marker{kind, false, outputFileNames(kind), f.previous_runs});
+}
+
+void finishTableFolderUnguarded(const OutputFolder& f, OutputKind kind, const OutputFiles& table,
+                                const std::vector<std::string>& runs) {
   std::vector<std::string> names;
   for (const auto& [name, text] : table) names.push_back(name);
   refuseCollisions(f, names);
@@ -182,7 +192,7 @@ void finishCompareFolderUnguarded(const OutputFolder& f, const OutputFiles& tabl
   }
   const WriteGuard guard;
   for (const auto& [name, text] : table) replaceFile(f.target / name, text);
-  writeMarker(f.target, Marker{OutputKind::kCompare, true, names, all_runs});
+  writeMarker(f.target, Marker{kind, true, names, all_runs});
 }
 
 }  // namespace
@@ -191,12 +201,17 @@ void writeOutputFiles(const fs::path& dir, OutputKind kind, const OutputFiles& f
   outputSide(dir, [&] { writeOutputFilesUnguarded(dir, kind, files, force); });
 }
 
-OutputFolder openCompareFolder(const fs::path& dir, bool force) {
-  return outputSide(dir, [&] { return openCompareFolderUnguarded(dir, force); });
+OutputFolder openTableFolder(const fs::path& dir, OutputKind kind, bool force) {
+  return outputSide(dir, [&] { return openTableFolderUnguarded(dir, kind, force); });
 }
 
-void finishCompareFolder(const OutputFolder& folder, const OutputFiles& table, const std::vector<std::string>& runs) {
-  outputSide(folder.given, [&] { finishCompareFolderUnguarded(folder, table, runs); });
+void recordTableRuns(OutputFolder& folder, OutputKind kind, const std::vector<std::string>& runs) {
+  outputSide(folder.given, [&] { recordTableRunsUnguarded(folder, kind, runs); });
+}
+
+void finishTableFolder(const OutputFolder& folder, OutputKind kind, const OutputFiles& table,
+                       const std::vector<std::string>& runs) {
+  outputSide(folder.given, [&] { finishTableFolderUnguarded(folder, kind, table, runs); });
 }
 
 }  // namespace narrowgap

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""report.html and comparison.html in a real headless Chromium.
+"""report.html, comparison.html and batch.html in a real headless Chromium.
 
 Runs reduced studies with the narrowgap command line, opens their pages from
 file:// and drives them over the DevTools protocol (--remote-debugging-pipe:
@@ -337,6 +337,9 @@ def main():
          os.path.join(out, "narrow_slot"), "--quiet"] + sets, [3])
     run([args.narrowgap, "compare", os.path.join(studies, "engine_bay_pipes.yaml"), "--stacks", "fcl/ceres/ompl", "--runs", "2",
          "--out", os.path.join(out, "compare"), "--quiet"] + sets, [0])
+    run([args.narrowgap, "batch", os.path.join(studies, "engine_bay_pipes.yaml"),
+         os.path.join(args.source, "tests", "data", "planner", "narrow_slot.yaml"), "--seeds", "2",
+         "--out", os.path.join(out, "batch"), "--quiet"] + sets, [0])
 
     checks = Checks()
     profile = tempfile.mkdtemp(prefix="narrowgap-chromium-")
@@ -365,6 +368,27 @@ def main():
         for p in problems:
             print("    " + p)
         checks.expect(not problems, "comparison: no console errors, exceptions or network requests")
+        print("batch.html")
+        page.open(os.path.join(out, "batch", "batch.html"))
+        bat = page.eval("""(() => ({
+          sections: document.querySelectorAll('#studies section').length,
+          bars: document.querySelectorAll('#coverage-chart svg rect.bar, #coverage-chart svg rect[data-bar]').length +
+                document.querySelectorAll('#coverage-chart svg rect').length,
+          cases: document.querySelectorAll('#studies table:nth-of-type(2) tr').length,
+          links: Array.from(document.querySelectorAll('#studies a')).map(a => a.href),
+          summary: document.getElementById('batch-summary').textContent
+        }))()""")
+        checks.expect(bat["sections"] == 2, f"batch: a table per study ({bat['sections']})")
+        checks.expect(bat["bars"] > 0, "batch: the coverage chart has bars")
+        checks.expect(bat["cases"] == 6, f"batch: each study's 2 cases listed ({bat['cases'] - 2})")
+        checks.expect(len(bat["links"]) == 4 and all(os.path.exists(urllib.parse.unquote(u[len("file://"):])) for u in bat["links"]),
+                      f"batch: each case links to its report.html ({len(bat['links'])})")
+        checks.expect("2 of 4 cases succeed" in bat["summary"], f"batch: the summary line ({bat['summary']})")
+        page.screenshot(os.path.join(out, "batch-page.png"))
+        problems = page.problems()
+        for p in problems:
+            print("    " + p)
+        checks.expect(not problems, "batch: no console errors, exceptions or network requests")
     except Failure as e:
         checks.expect(False, str(e))
     finally:

@@ -136,21 +136,21 @@ TEST(OutputFolder, TheKindsDoNotMix) {
   TempDir tmp;
   const fs::path out = tmp.path() / "r";
   writeOutputFiles(out, OutputKind::kRun, kFirst, false);
-  EXPECT_THROW(openCompareFolder(out, false), OutputError);
+  EXPECT_THROW(openTableFolder(out, OutputKind::kCompare, false), OutputError);
   EXPECT_EQ(marker(out).at("kind"), "run");
 }
 
 TEST(OutputFolder, CompareFolderIsMarkedInProgressThenComplete) {
   TempDir tmp;
   const fs::path out = tmp.path() / "cmp";
-  OutputFolder folder = openCompareFolder(out, false);
+  OutputFolder folder = openTableFolder(out, OutputKind::kCompare, false);
   EXPECT_FALSE(marker(out).at("complete").get<bool>());
   writeOutputFiles(out / "s" / "seed1", OutputKind::kRun, kFirst, false);
-  finishCompareFolder(folder, {{"comparison.json", "{\"stacks\": [], \"runs\": []}"}}, {"s/seed1"});
+  finishTableFolder(folder, OutputKind::kCompare, {{"comparison.json", "{\"stacks\": [], \"runs\": []}"}}, {"s/seed1"});
   EXPECT_TRUE(marker(out).at("complete").get<bool>());
   EXPECT_EQ(marker(out).at("runs"), json({"s/seed1"}));
   // Opened again: the old table goes at once (it described other runs), the runs stay until replaced.
-  folder = openCompareFolder(out, false);
+  folder = openTableFolder(out, OutputKind::kCompare, false);
   EXPECT_EQ(entries(out), (std::vector<std::string>{".narrowgap-result", "s"}));
   EXPECT_EQ(marker(out).at("runs"), json({"s/seed1"}));
   EXPECT_TRUE(fs::exists(out / "s" / "seed1" / "result.json"));

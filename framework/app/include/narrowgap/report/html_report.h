@@ -17,4 +17,8 @@ std::string reportHtmlFromViewerText(const nlohmann::json& result, std::string_v
 // `comparison` is the comparison.json document.
 std::string comparisonHtml(const nlohmann::json& comparison);
 
+// batch.html: `batch` is batch.json's document; a coverage chart (the share
+// of each study's cases that succeed, per stack) and a table per study.
+std::string batchHtml(const nlohmann::json& batch);
+
 }  // namespace narrowgap

@@ -3,7 +3,7 @@
 //
 // A folder is narrowgap's to write into when it is new, empty, or one of its
 // own result folders: marked by kResultMarkerName, a small JSON file that
-// names the kind (run or compare), the version and every file narrowgap wrote
+// names the kind (run, compare or batch), the version and every file narrowgap wrote
 // there (docs/STUDY_FORMAT.md), or an unmarked result of an older narrowgap
 // (nothing in it but result-folder files, with a result.json of ours). Any
 // other folder is refused, naming it and why; `force` lets narrowgap write
@@ -41,10 +41,10 @@ class OutputError : public InputError {
 
 inline constexpr char kResultMarkerName[] = ".narrowgap-result";
 
-enum class OutputKind { kRun, kCompare };
+enum class OutputKind { kRun, kCompare, kBatch };
 
-// The files narrowgap writes in a folder of this kind (for compare: its table;
-// the runs' folders are below it), without the marker.
+// The files narrowgap writes in a folder of this kind (for compare and batch:
+// its table; the runs' folders are below it), without the marker.
 const std::vector<std::string>& outputFileNames(OutputKind kind);
 
 // What is in an output folder, as narrowgap sees it.
@@ -55,7 +55,7 @@ struct OutputFolder {
   bool ours = false;                       // new, empty, marked for this kind, or an older unmarked result
   std::vector<std::string> own;            // entries narrowgap wrote there (marker, files, run folders, scratch)
   std::vector<std::string> foreign;        // entries it did not write
-  std::vector<std::string> previous_runs;  // compare: the run folders its marker lists ("stack/seedN")
+  std::vector<std::string> previous_runs;  // compare, batch: the run folders its marker lists ("stack/seedN")
   bool holds_working_directory = false;    // the target is the working directory or one of its parents
 };
 
@@ -77,14 +77,22 @@ using OutputFiles = std::vector<std::pair<std::string, std::string>>;  // file n
 // result stays.
 void writeOutputFiles(const std::filesystem::path& dir, OutputKind kind, const OutputFiles& files, bool force);
 
-// compare: claims `dir` before the runs. Checks it, cleans stale scratch,
-// removes the previous comparison's table (narrowgap's own files) so that no
-// table describes runs it did not see, and marks the folder as a comparison
-// in progress. The runs are then written below it by writeOutputFiles.
-OutputFolder openCompareFolder(const std::filesystem::path& dir, bool force);
+// compare, batch (`kind`): claims `dir` before the runs. Checks it, cleans
+// stale scratch, removes the previous table (narrowgap's own files) so that no
+// table describes runs it did not see, and marks the folder as one in
+// progress, listing the earlier run folders that are still there. The runs
+// are then written below it by writeOutputFiles.
+OutputFolder openTableFolder(const std::filesystem::path& dir, OutputKind kind, bool force);
 
-// compare: writes the table files into the folder opened above, each whole,
-// and marks it complete with its run folders ("stack/seedN").
-void finishCompareFolder(const OutputFolder& folder, const OutputFiles& table, const std::vector<std::string>& runs);
+// batch: lists more finished run folders in the marker of the folder opened
+// above while the runs go on, so that a batch killed half-way leaves every
+// finished run listed as narrowgap's (and a rerun skips it). Not thread-safe:
+// one caller at a time.
+void recordTableRuns(OutputFolder& folder, OutputKind kind, const std::vector<std::string>& runs);
+
+// compare, batch: writes the table files into the folder opened above, each
+// whole, and marks it complete with its run folders ("stack/seedN").
+void finishTableFolder(const OutputFolder& folder, OutputKind kind, const OutputFiles& table,
+                       const std::vector<std::string>& runs);
 
 }  // namespace narrowgap

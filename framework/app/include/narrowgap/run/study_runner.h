@@ -1,5 +1,5 @@
-// Running studies: the entry points of the `narrowgap run`, `validate` and
-// `compare` commands. The command line parses arguments and maps outcomes to
+// Running studies: the entry points of the `narrowgap run`, `validate`,
+// `compare` and `batch` commands. The command line parses arguments and maps outcomes to
 // exit statuses; everything else happens here.
 #pragma once
 
@@ -61,5 +61,35 @@ struct CompareSettings {
 // Throws InputError for a malformed stack name or an unknown plugin, OutputError as runStudy, and
 // Interrupted naming the runs that were finished (their folders stay; the table is not written).
 void compareStacks(const Study& study, const PluginRegistry& registry, const CompareSettings& settings);
+
+struct BatchSettings {
+  std::vector<std::string> stacks;   // "collision/ik/planner"; empty: each study's own stack
+  int seeds = 1;                     // seeds per study and stack: the study's seed, seed + 1, ...
+  int jobs = 0;                      // cases run at once, on worker threads; 0: the machine's cores
+  int case_threads = 1;              // parameters.threads of every case
+  std::filesystem::path output_dir;  // batch.json, batch.csv, batch.html and STUDY/STACK/seedN per case
+  bool quiet = false;
+  std::ostream* log = nullptr;       // a line per case and the summary; null for none
+  std::ostream* progress = nullptr;  // the batch's progress bar; null for none
+  bool progress_terminal = false;    // as in RunSettings
+  bool force = false;                // as in RunSettings
+};
+
+struct BatchOutcome {
+  int cases = 0;
+  int succeeded = 0, no_plan = 0, time_limit = 0, errors = 0;
+  int skipped = 0;  // complete from an earlier run of the batch, not run again
+};
+
+// Runs every case (study x stack x seed), each into its own result folder
+// below settings.output_dir, `jobs` at a time, and writes the batch's table.
+// A case whose folder holds a complete result of the same effective study is
+// skipped; a case that fails with an error is recorded and the batch goes on.
+// Throws InputError before anything runs (a malformed stack, an unknown
+// plugin, two studies of one name, a folder that is not narrowgap's), and
+// Interrupted on Ctrl-C once the running cases have stopped: every finished
+// case stays in its folder, listed as narrowgap's, and the table is not
+// written.
+BatchOutcome runBatch(const std::vector<Study>& studies, const PluginRegistry& registry, const BatchSettings& settings);
 
 }  // namespace narrowgap
