@@ -11,7 +11,6 @@ import argparse
 import glob
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -19,7 +18,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import ROOT, machine, narrowgap_binary  # noqa: E402
+from common import ROOT, machine, narrowgap_binary, replace_doc_section  # noqa: E402
 
 DOC = os.path.join(ROOT, "docs", "performance.md")
 
@@ -83,18 +82,7 @@ def main():
     for jobs, wall, rate, ok in rows:
         lines.append(f"| {jobs} | {cases} | {wall:.1f} | {rate:.1f} | {ok} |")
     lines += ["", "The batches " + ("agree: the same batch.json minus times." if agree else "DIFFER."), ""]
-    block = "\n".join(lines)
-    with open(DOC) as f:
-        text = f.read()
-    m = re.search(r"^## Batch[ \t]*\n", text, flags=re.M)
-    if m is None:
-        text = text.rstrip() + "\n\n" + block
-    else:
-        nxt = re.search(r"^## ", text[m.end():], flags=re.M)
-        end = m.end() + nxt.start() if nxt else len(text)
-        text = text[:m.start()] + block + ("\n" + text[end:] if nxt else "")
-    with open(DOC, "w") as f:
-        f.write(text)
+    replace_doc_section(DOC, "Batch", "\n".join(lines))
     print("wrote the Batch section of docs/performance.md")
     return 0 if agree else 1
 

@@ -55,3 +55,20 @@ def mean_sd(values):
     if not values:
         return float("nan"), float("nan")
     return statistics.mean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
+
+
+def replace_doc_section(doc, title, block):
+    """Replaces the section `## title` of the Markdown file `doc` (up to the next `## `) with `block`,
+    or appends it when there is none."""
+    with open(doc) as f:
+        text = f.read()
+    block = block.rstrip() + "\n"
+    m = re.search(r"^## " + re.escape(title) + r"[ \t]*\n", text, flags=re.M)
+    if m is None:
+        text = text.rstrip() + "\n\n" + block
+    else:
+        nxt = re.search(r"^## ", text[m.end():], flags=re.M)
+        end = m.end() + nxt.start() if nxt else len(text)
+        text = text[:m.start()] + block + ("\n" + text[end:] if nxt else "")
+    with open(doc, "w") as f:
+        f.write(text)

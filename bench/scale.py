@@ -42,7 +42,7 @@ import tempfile
 import textwrap
 import time
 
-from common import ROOT, machine, narrowgap_binary
+from common import ROOT, machine, narrowgap_binary, replace_doc_section
 
 sys.path.insert(0, os.path.join(ROOT, "configs", "scenes", "tools"))
 from check_scene import rpy_matrix  # noqa: E402  (the scene checker's rotation, as framework/model's rpy.cpp)
@@ -535,18 +535,7 @@ def wrap(lines, width=78):
 
 
 def write_doc(lines):
-    with open(DOC) as f:
-        text = f.read()
-    block = "\n".join(lines).rstrip() + "\n"
-    m = re.search(r"^## Big scenes[ \t]*\n", text, flags=re.M)
-    if m is None:
-        text = text.rstrip() + "\n\n" + block
-    else:
-        nxt = re.search(r"^## ", text[m.end():], flags=re.M)
-        end = m.end() + nxt.start() if nxt else len(text)
-        text = text[:m.start()] + block + ("\n" + text[end:] if nxt else "")
-    with open(DOC, "w") as f:
-        f.write(text)
+    replace_doc_section(DOC, "Big scenes", "\n".join(lines))
 
 
 def main():

@@ -166,7 +166,8 @@ TEST_F(CliBatch, KilledHalfWayTheNextRunDoesOnlyTheRestAndEndsWithTheSameTable) 
   const CliResult rest = runCli(args(out, "1"));
   ASSERT_EQ(rest.status, 0) << rest.output;
   EXPECT_GE(countOf(rest.output, "(done before)"), 2) << rest.output;
-  EXPECT_EQ(withoutTimes(readJson(out / "batch.json")).at("cases"), withoutTimes(readJson(whole / "batch.json")).at("cases"));
+  EXPECT_EQ(withoutTimes(readJson(out / "batch.json")).at("cases"),
+            withoutTimes(readJson(whole / "batch.json")).at("cases"));
 }
 
 TEST_F(CliBatch, SigintKeepsTheFinishedCasesAndSaysHowToFinish) {

@@ -51,9 +51,7 @@ Subcommand addBatchCommand(CLI::App& parent) {
   auto args = std::make_shared<BatchArguments>();
   CLI::App* app = parent.add_subcommand(
       "batch", "Run many cases (study x stack x seed) on worker threads, each in its own folder, and tabulate them");
-  app->add_option("studies", args->study_files, "The study files (YAML)")
-      ->required()
-      ->type_name("STUDY.yaml...");
+  app->add_option("studies", args->study_files, "The study files (YAML)")->required()->type_name("STUDY.yaml...");
   app->add_option("--set", args->overrides,
                   "Override a key of every study by its dotted path, the value read as YAML (e.g. --set "
                   "stack.collision.plugin=ode); repeatable")

@@ -64,6 +64,19 @@ double pointRssDistance(const Vec3& p, const fcl::RSSd& rss) {
   return std::max(0.0, std::sqrt(dx * dx + dy * dy + local.z() * local.z()) - rss.r);
 }
 
+// A triangle's distance d (p_query on the query, p_surface on the triangle)
+// kept when it is the nearest so far: below the limit, or at it for the first.
+void keepNearer(double d, const Vec3& p_query, const Vec3& p_surface, int triangle, double& limit, bool& found,
+                MeshNearest* out) {
+  if (!(d < limit || (!found && d <= limit))) return;
+  limit = d;
+  found = true;
+  out->distance = d;
+  out->p_query = p_query;
+  out->p_surface = p_surface;
+  out->triangle = triangle;
+}
+
 }  // namespace
 
 MeshObstacle::MeshObstacle(const TriangleMesh& mesh) : vertices_(mesh.vertices_mm), triangles_(mesh.triangles) {
@@ -217,14 +230,7 @@ bool MeshObstacle::nearest(const Vec3& a, const Vec3& b, double limit, MeshNeare
       pt = st.p_triangle;
       d = std::sqrt(st.distance_sq);
     }
-    if (d < lim || (!found && d <= lim)) {
-      lim = d;
-      found = true;
-      out->distance = d;
-      out->p_query = ps;
-      out->p_surface = pt;
-      out->triangle = tri;
-    }
+    keepNearer(d, ps, pt, tri, lim, found, out);
     return d <= 0.0;  // nothing is nearer than a crossing
   });
   return found;
@@ -269,14 +275,7 @@ bool MeshObstacle::boxNearest(const Vec3& half, const Eigen::Isometry3d& X_MB, d
                touching = true;
                return true;
              }
-             if (d < lim || (!found && d <= lim)) {
-               lim = d;
-               found = true;
-               out->distance = d;
-               out->p_query = p_box;
-               out->p_surface = p_triangle;
-               out->triangle = tri;
-             }
+             keepNearer(d, p_box, p_triangle, tri, lim, found, out);
              return false;
            });
   if (touching) {

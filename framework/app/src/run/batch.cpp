@@ -142,7 +142,8 @@ json batchJson(const std::vector<Study>& studies, const std::vector<Case>& cases
   json summary = json::array();
   for (std::size_t i = 0; i < cases.size();) {
     std::size_t end = i;
-    while (end < cases.size() && cases[end].study == cases[i].study && cases[end].stack.label() == cases[i].stack.label())
+    while (end < cases.size() && cases[end].study == cases[i].study &&
+           cases[end].stack.label() == cases[i].stack.label())
       ++end;
     int successes = 0, no_plan = 0, time_limit = 0, errors = 0;
     std::vector<double> times, depths, goal, least;
@@ -347,8 +348,8 @@ BatchOutcome runBatch(const std::vector<Study>& studies, const PluginRegistry& r
 
   BatchState state(settings, std::move(cases), folder);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs = std::min<std::size_t>(settings.jobs > 0 ? static_cast<std::size_t>(settings.jobs) : cores,
-                                                 state.cases().size());
+  const std::size_t jobs =
+      std::min<std::size_t>(settings.jobs > 0 ? static_cast<std::size_t>(settings.jobs) : cores, state.cases().size());
   {
     std::vector<std::jthread> workers;
     for (std::size_t w = 0; w < jobs; ++w) workers.emplace_back([&state, &registry] { state.work(registry); });
@@ -386,9 +387,10 @@ BatchOutcome runBatch(const std::vector<Study>& studies, const PluginRegistry& r
     }
   }
   if (interruptRequested()) throwIfInterrupted("batch, before its table");
-  finishTableFolder(folder, OutputKind::kBatch,
-                    {{"batch.json", batch.dump(2) + "\n"}, {"batch.csv", batchCsv(batch)}, {"batch.html", batchHtml(batch)}},
-                    folders);
+  finishTableFolder(
+      folder, OutputKind::kBatch,
+      {{"batch.json", batch.dump(2) + "\n"}, {"batch.csv", batchCsv(batch)}, {"batch.html", batchHtml(batch)}},
+      folders);
   if (settings.log && !settings.quiet) {
     *settings.log << "batch: " << outcome.cases << " cases, " << outcome.succeeded << " success, " << outcome.no_plan
                   << " no plan, " << outcome.time_limit << " time limit, " << outcome.errors << " error";

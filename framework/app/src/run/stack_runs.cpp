@@ -18,7 +18,8 @@ StackName parseStack(const std::string& text, const std::string& key) {
   std::vector<std::string> parts;
   for (std::string part; std::getline(in, part, '/');) parts.push_back(part);
   if (parts.size() != 3 || std::any_of(parts.begin(), parts.end(), [](const auto& p) { return p.empty(); })) {
-    throw InputError("", 0, key, "expected collision/ik/planner plugin names such as fcl/ceres/ompl, got '" + text + "'");
+    throw InputError("", 0, key,
+                     "expected collision/ik/planner plugin names such as fcl/ceres/ompl, got '" + text + "'");
   }
   return {parts[0], parts[1], parts[2]};
 }
