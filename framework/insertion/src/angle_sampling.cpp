@@ -122,7 +122,7 @@ void AngleSearch::insertValidSamples(const Eigen::VectorXd& q_T, double theta_ra
 
 // The hand's shapes, rigid in the insertion orientation, translated from
 // p_TS toward p_NS, must touch nothing until the fingertip is where success
-// asks it to be (inside task.gap, or depth_without_gap_mm past p_T), checked
+// asks it to be (inside task.gap, or depthWithoutGapMm past p_T), checked
 // by conservative advancement (a translated shape at distance d may move d).
 // Beyond that point the paper's insertion may penetrate and is trimmed.
 bool AngleSearch::handPasses(const Eigen::Matrix3d& R_hold, const Eigen::Vector3d& p_T, const Eigen::Vector3d& p_TS,
@@ -130,8 +130,9 @@ bool AngleSearch::handPasses(const Eigen::Matrix3d& R_hold, const Eigen::Vector3
   ++counters_.hand_sweeps;
   const Eigen::Vector3d toward_goal = (in_.waypoints.back() - p_T).normalized();
   const auto& gap = in_.gap;
+  const double depth_needed = depthWithoutGapMm(opt_, p_T, in_.waypoints.back());
   const auto arrived = [&](const Eigen::Vector3d& tip) {
-    return gap ? gapContains(*gap, tip) : (tip - p_T).dot(toward_goal) >= opt_.depth_without_gap_mm;
+    return gap ? gapContains(*gap, tip) : (tip - p_T).dot(toward_goal) >= depth_needed;
   };
   const HandSweep sweep = sweepRigidHand(evaluator_, rigid_, body_poses_, R_hold, p_TS, p_NS, arrived,
                                          opt_.sweep_min_step_mm, kSweepLookaheadMm);

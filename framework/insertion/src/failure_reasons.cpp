@@ -191,7 +191,8 @@ std::string insertionFailure(AngleSearch& search, const InsertionInputs& in, con
     std::snprintf(text, sizeof text, "; it ends %.0f mm from p_G, outside the gap box",
                   (in.waypoints.back() - tip).norm());
   } else {
-    std::snprintf(text, sizeof text, "; success needs %.0f mm", in.options.depth_without_gap_mm);
+    std::snprintf(text, sizeof text, "; success needs %.0f mm",
+                  depthWithoutGapMm(in.options, best.p_T, in.waypoints.back()));
   }
   return why + text;
 }

@@ -5,6 +5,7 @@
 // framework/insertion/src: nothing here is part of the layer's interface.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <numbers>
@@ -33,6 +34,14 @@ inline bool stopRequested(const InsertionInputs& in) { return in.stop_requested 
 // The i-th roll angle of the sweep, degrees (computed from the index, so
 // that the reported angles are the study's round numbers).
 inline double sweepAngleDeg(const StudyParameters& p, int i) { return p.theta_min_deg + i * p.theta_step_deg; }
+
+// Without task.gap, how far past p_T toward p_G the fingertip must end:
+// depth_without_gap_mm, or, when p_G itself lies nearer p_T than that (a
+// goal just past the opening, or in the open), p_G's own depth less the
+// reached tolerance: a hand whose fingertip is at the goal has arrived.
+inline double depthWithoutGapMm(const InsertionOptions& opt, const Eigen::Vector3d& p_T, const Eigen::Vector3d& p_G) {
+  return std::min(opt.depth_without_gap_mm, (p_G - p_T).norm() - opt.reached_tolerance_mm);
+}
 
 // Every roll angle of the sweep, radians.
 std::vector<double> sweepAngles(const StudyParameters& p);

@@ -201,7 +201,8 @@ Motion trimAndImprove(AngleSearch& search, const InsertionInputs& in, const Angl
   const Eigen::Vector3d p_final = eval.framePosition(m.configurations.back(), hand.end_effector);
   m.insertion_depth_mm = (p_final - c.p_T).dot(direction);
   const auto& gap = in.gap;
-  m.inside_gap = gap ? gapContains(*gap, p_final) : m.insertion_depth_mm >= opt.depth_without_gap_mm;
+  m.inside_gap =
+      gap ? gapContains(*gap, p_final) : m.insertion_depth_mm >= depthWithoutGapMm(opt, c.p_T, in.waypoints.back());
   checkStance(eval.model(), in.stance, m);
   return m;
 }

@@ -337,12 +337,13 @@ BatchOutcome runBatch(const std::vector<Study>& studies, const PluginRegistry& r
     throw InputError("", 0, "--threads", "expected a whole number >= 0, got " + std::to_string(settings.case_threads));
   }
   std::vector<StackName> stacks;
+  stacks.reserve(settings.stacks.size());
   for (const auto& text : settings.stacks) stacks.push_back(parseStack(text));
   std::vector<Case> cases = casesOf(studies, stacks, settings.seeds);
-  {
-    std::vector<StackName> used;
-    for (const Case& c : cases) used.push_back(c.stack);
-    requireStacks(used, registry, stacks.empty() ? "stack" : "--stacks");
+  if (stacks.empty()) {  // each study's own
+    for (const Study& study : studies) requireStacks({stackOf(study)}, registry, "stack");
+  } else {
+    requireStacks(stacks, registry, "--stacks");
   }
   OutputFolder folder = openTableFolder(settings.output_dir, OutputKind::kBatch, settings.force);
 

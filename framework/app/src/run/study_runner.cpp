@@ -129,7 +129,8 @@ void printSummary(std::ostream& log, const Study& study, const PreparedStudy& pr
     const HandPlan& plan = record.hands[record.chosen];
     const Motion& m = plan.alternatives.front();
     s << "hand      " << sideName(plan.side) << ", theta " << m.theta_deg << " deg\n";
-    s << "depth     " << m.insertion_depth_mm << " mm past p_T" << (m.inside_gap ? ", inside the gap" : "") << "\n";
+    const char* arrived = study.task.gap ? ", inside the gap" : ", deep enough (no task.gap)";
+    s << "depth     " << m.insertion_depth_mm << " mm past p_T" << (m.inside_gap ? arrived : "") << "\n";
     s << "clearance " << m.goal_clearance_mm << " mm at the goal, " << m.min_signed_distance_mm
       << " mm least over the motion\n";
     s << "motion    " << m.configurations.size() << " configurations, " << plan.counters.ik_solves << " IK solves, "

@@ -352,6 +352,19 @@ TEST(StudyRun, SlotNarrowerThanAFingerHasNoPlan) {
   EXPECT_FALSE(run.result.value("reason", "").empty());
 }
 
+TEST(StudyRun, AGoalInTheOpenWithoutAGapIsReached) {
+  // tests/data/planner/goal_in_the_open.yaml says why it must succeed.
+  const StudyOutput run =
+      runStudyFile(kSource / "tests" / "data" / "planner" / "goal_in_the_open.yaml", {}, "goal_in_the_open");
+  ASSERT_EQ(run.result["status"], "success") << run.result.value("reason", "");
+  EXPECT_EQ(run.outcome.status, RunStatus::kSuccess);
+  const auto tip = run.result["end_effector_final"].get<std::vector<double>>();
+  ASSERT_EQ(tip.size(), 3u);
+  EXPECT_LT(std::hypot(tip[0] - 600.0, tip[1] + 150.0, tip[2] - 900.0), 1.0) << "the fingertip is at the goal";
+  EXPECT_LT(run.result["insertion_depth"].get<double>(), 20.0) << "the goal lies nearer p_T than the 20 mm rule";
+  EXPECT_FALSE(run.result.contains("inside_gap")) << "no task.gap";
+}
+
 TEST(StudyRun, GoalBeyondTheHandsReachHasNoPlanSayingByHowMuch) {
   // 2.5 m in front of the manikin: farther than the arm, the spine and a lean
   // over the locked foot together (about 1.8 m from the shoulder).
