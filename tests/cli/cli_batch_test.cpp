@@ -172,16 +172,20 @@ TEST_F(CliBatch, KilledHalfWayTheNextRunDoesOnlyTheRestAndEndsWithTheSameTable) 
 
 TEST_F(CliBatch, SigintKeepsTheFinishedCasesAndSaysHowToFinish) {
   const fs::path out = dir_.path() / "batch";
-  RunningProgram child(NARROWGAP_CLI, args(out, "1"), {{"ASAN_OPTIONS", std::string("detect_leaks=0")}});
-  ASSERT_TRUE(child.waitFor("[1/6]")) << child.output();
+  // Eight seeds, one case at a time: some seconds of cases still to run when
+  // the first is finished and the signal is sent.
+  std::vector<std::string> eight = args(out, "1");
+  ASSERT_EQ(eight[4], "--seeds");
+  eight[5] = "8";
+  RunningProgram child(NARROWGAP_CLI, eight, {{"ASAN_OPTIONS", std::string("detect_leaks=0")}});
+  ASSERT_TRUE(child.waitFor("[1/24]")) << child.output();
   child.signal(SIGINT);
   const CliResult r = child.finish();
-  if (r.status == 0) GTEST_SKIP() << "the batch ended before the signal landed";
   EXPECT_EQ(r.status, 130) << r.output;
   EXPECT_THAT(r.output, HasSubstr("run the same batch again to finish it"));
   EXPECT_FALSE(fs::exists(out / "batch.json"));
   EXPECT_TRUE(fs::exists(out / "slot_a" / "fcl-gradient-ompl" / "seed1" / "result.json"));
-  const CliResult rest = runCli(args(out));
+  const CliResult rest = runCli(args(out));  // two seeds: the finished ones of those are read back
   ASSERT_EQ(rest.status, 0) << rest.output;
   EXPECT_GE(countOf(rest.output, "(done before)"), 1) << rest.output;
 }

@@ -39,14 +39,27 @@ struct Case {
   std::string folder;  // "STUDY/STACK/seedN", below the batch's folder
 };
 
-// One case's line of the table.
-struct CaseRow {
-  std::string status = "error";  // result.json's status, or "error" when the run threw
-  std::string reason;
-  std::optional<double> time_s;  // result.json's timing.total
-  std::optional<double> depth_mm, goal_clearance_mm, min_clearance_mm;
+// One case's line of the table: its result.json's numbers, or status
+// "error" and the reason when the run threw.
+struct CaseRow : ResultNumbers {
   bool written = false;  // the case's result folder is there
   bool skipped = false;  // read back from an earlier run of the batch
+};
+
+// The cases of each verdict; a status that is none of them (an error) counts as an error.
+struct Tally {
+  int successes = 0, no_plan = 0, time_limit = 0, errors = 0;
+  void add(const std::string& status) {
+    if (status == "success") {
+      ++successes;
+    } else if (status == "no_plan") {
+      ++no_plan;
+    } else if (status == "time_limit") {
+      ++time_limit;
+    } else {
+      ++errors;
+    }
+  }
 };
 
 // The row of a result folder, when it holds a complete result of `study`:
@@ -63,12 +76,7 @@ std::optional<CaseRow> completedRow(const fs::path& dir, const Study& study) {
   const json result = json::parse(in, nullptr, false);
   if (!result.is_object() || !result.contains("status") || !result["status"].is_string()) return std::nullopt;
   CaseRow row;
-  row.status = result["status"].get<std::string>();
-  row.reason = result.value("reason", "");
-  if (result.contains("timing") && result["timing"].is_object()) row.time_s = number(result["timing"], "total");
-  row.depth_mm = number(result, "insertion_depth");
-  row.goal_clearance_mm = number(result, "goal_clearance");
-  row.min_clearance_mm = number(result, "min_signed_distance");
+  static_cast<ResultNumbers&>(row) = resultNumbers(result);
   row.written = true;
   return row;
 }
@@ -145,33 +153,27 @@ json batchJson(const std::vector<Study>& studies, const std::vector<Case>& cases
     while (end < cases.size() && cases[end].study == cases[i].study &&
            cases[end].stack.label() == cases[i].stack.label())
       ++end;
-    int successes = 0, no_plan = 0, time_limit = 0, errors = 0;
+    Tally tally;
     std::vector<double> times, depths, goal, least;
     for (std::size_t k = i; k < end; ++k) {
       const CaseRow& r = rows[k];
       if (r.time_s) times.push_back(*r.time_s);
+      tally.add(r.status);
       if (r.status == "success") {
-        ++successes;
         if (r.depth_mm) depths.push_back(*r.depth_mm);
         if (r.goal_clearance_mm) goal.push_back(*r.goal_clearance_mm);
         if (r.min_clearance_mm) least.push_back(*r.min_clearance_mm);
-      } else if (r.status == "no_plan") {
-        ++no_plan;
-      } else if (r.status == "time_limit") {
-        ++time_limit;
-      } else {
-        ++errors;
       }
     }
     const int n = static_cast<int>(end - i);
     summary.push_back({{"study", cases[i].study->name},
                        {"stack", cases[i].stack.label()},
                        {"cases", n},
-                       {"successes", successes},
-                       {"success_rate", static_cast<double>(successes) / n},
-                       {"no_plan", no_plan},
-                       {"time_limit", time_limit},
-                       {"errors", errors},
+                       {"successes", tally.successes},
+                       {"success_rate", static_cast<double>(tally.successes) / n},
+                       {"no_plan", tally.no_plan},
+                       {"time_limit", tally.time_limit},
+                       {"errors", tally.errors},
                        {"time_s", statsJson(times)},
                        {"insertion_depth", statsJson(depths)},
                        {"goal_clearance", statsJson(goal)},
@@ -226,7 +228,6 @@ class BatchState {
   const std::vector<Case>& cases() const { return cases_; }
   const std::vector<CaseRow>& rows() const { return rows_; }
   int finished() const { return finished_; }
-  int stopped() const { return stopped_; }
   const std::optional<Interrupted>& stop() const { return stop_; }
   // A failure to record a finished case in the folder's marker, which ends the batch.
   const std::exception_ptr& failure() const { return failure_; }
@@ -262,10 +263,7 @@ class BatchState {
   void finish(std::size_t i, CaseRow row) {
     std::lock_guard<std::mutex> lock(mutex_);
     const Case& c = cases_[i];
-    if (row.status == "stopped") {
-      ++stopped_;
-      return;
-    }
+    if (row.status == "stopped") return;  // not finished: run again next time
     if (row.written && !row.skipped && !failure_) {
       try {
         recordTableRuns(folder_, OutputKind::kBatch, {c.folder});
@@ -274,12 +272,8 @@ class BatchState {
         abort_.store(true);  // the other workers stop taking cases
       }
     }
-    if (row.status != "success" && row.status != "no_plan" && row.status != "time_limit") ++failed_;
-    if (row.skipped) {
-      ++skipped_;
-    } else {
-      ++ran_;
-    }
+    tally_.add(row.status);
+    if (!row.skipped) ++ran_;
     ++finished_;
     if (settings_.log && !settings_.quiet) {
       *settings_.log << "[" << finished_ << "/" << cases_.size() << "] " << c.study->name << " " << c.stack.label()
@@ -300,7 +294,7 @@ class BatchState {
   // "(running 2, failed 1, about 40 s left)"
   std::string detail() const {
     std::ostringstream s;
-    s << "(running " << running_.load() << ", failed " << failed_;
+    s << "(running " << running_.load() << ", failed " << tally_.errors;
     if (ran_ > 0) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
       const double left = elapsed / ran_ * static_cast<double>(cases_.size() - static_cast<std::size_t>(finished_));
@@ -320,7 +314,8 @@ class BatchState {
   std::atomic<int> running_{0};
   std::atomic<bool> abort_{false};
   std::mutex mutex_;  // guards everything below, the marker and the log
-  int finished_ = 0, ran_ = 0, skipped_ = 0, failed_ = 0, stopped_ = 0;
+  int finished_ = 0, ran_ = 0;
+  Tally tally_;  // of the finished cases
   std::optional<Interrupted> stop_;
   std::exception_ptr failure_;
 };
@@ -373,20 +368,17 @@ BatchOutcome runBatch(const std::vector<Study>& studies, const PluginRegistry& r
   std::vector<std::string> folders;
   BatchOutcome outcome;
   outcome.cases = static_cast<int>(all);
+  Tally tally;
   for (std::size_t i = 0; i < all; ++i) {
     const CaseRow& r = state.rows()[i];
     if (r.written) folders.push_back(state.cases()[i].folder);
     if (r.skipped) ++outcome.skipped;
-    if (r.status == "success") {
-      ++outcome.succeeded;
-    } else if (r.status == "no_plan") {
-      ++outcome.no_plan;
-    } else if (r.status == "time_limit") {
-      ++outcome.time_limit;
-    } else {
-      ++outcome.errors;
-    }
+    tally.add(r.status);
   }
+  outcome.succeeded = tally.successes;
+  outcome.no_plan = tally.no_plan;
+  outcome.time_limit = tally.time_limit;
+  outcome.errors = tally.errors;
   if (interruptRequested()) throwIfInterrupted("batch, before its table");
   finishTableFolder(
       folder, OutputKind::kBatch,

@@ -99,11 +99,12 @@ StackRun runOnce(const Study& study, const PluginRegistry& registry, const Stack
     runStudy(s, registry, run);
     std::ifstream in(run.output_dir / "result.json");
     const json result = json::parse(in);
-    row.status = result.value("status", "error");
-    row.reason = result.value("reason", "");
-    row.depth_mm = number(result, "insertion_depth");
-    row.goal_clearance_mm = number(result, "goal_clearance");
-    row.min_clearance_mm = number(result, "min_signed_distance");
+    const ResultNumbers numbers = resultNumbers(result);
+    row.status = numbers.status;
+    row.reason = numbers.reason;
+    row.depth_mm = numbers.depth_mm;
+    row.goal_clearance_mm = numbers.goal_clearance_mm;
+    row.min_clearance_mm = numbers.min_clearance_mm;
   } catch (const InputError&) {
     throw;
   } catch (const Interrupted& stop) {

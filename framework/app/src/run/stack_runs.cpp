@@ -52,6 +52,17 @@ std::optional<double> number(const json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? std::optional<double>(j[key].get<double>()) : std::nullopt;
 }
 
+ResultNumbers resultNumbers(const json& result) {
+  ResultNumbers r;
+  r.status = result.value("status", "error");
+  r.reason = result.value("reason", "");
+  if (result.contains("timing") && result["timing"].is_object()) r.time_s = number(result["timing"], "total");
+  r.depth_mm = number(result, "insertion_depth");
+  r.goal_clearance_mm = number(result, "goal_clearance");
+  r.min_clearance_mm = number(result, "min_signed_distance");
+  return r;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());

@@ -33,6 +33,15 @@ Study withStack(const Study& study, const StackName& stack, std::uint64_t seed);
 
 // result.json's number at `key`, if it is one.
 std::optional<double> number(const nlohmann::json& j, const char* key);
+
+// What a table row takes from a run's result.json.
+struct ResultNumbers {
+  std::string status = "error";
+  std::string reason;
+  std::optional<double> time_s;  // timing.total
+  std::optional<double> depth_mm, goal_clearance_mm, min_clearance_mm;
+};
+ResultNumbers resultNumbers(const nlohmann::json& result);
 double median(std::vector<double> v);
 // {median, min, max}, nulls when `v` is empty.
 nlohmann::json statsJson(const std::vector<double>& v);
